@@ -1,0 +1,83 @@
+cmake_minimum_required(VERSION 3.16)
+project(ogr3mot LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib std_msgs geometry_msgs message_generation)
+find_package(Eigen3 REQUIRED)
+find_package(PCL REQUIRED COMPONENTS common kdtree)
+find_package(nlohmann_json 3 REQUIRED)
+# Debian's libtorch-dev by default; any other libtorch through -DTorch_DIR=<prefix>/share/cmake/Torch.
+find_package(Torch REQUIRED)
+
+if(TARGET torch_cuda OR TORCH_CUDA_LIBRARIES)
+  set(OGR3MOT_WITH_CUDA ON)
+else()
+  set(OGR3MOT_WITH_CUDA OFF)
+endif()
+message(STATUS "ogr3mot: libtorch ${Torch_VERSION} from ${Torch_DIR}, CUDA: ${OGR3MOT_WITH_CUDA}")
+
+add_message_files(FILES
+  Detection3D.msg
+  Detection3DArray.msg
+  Track3D.msg
+  Track3DArray.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ogr3mot_core ogr3mot_torch
+  CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs message_runtime
+  DEPENDS EIGEN3 PCL)
+
+# ---- ROS-free core ---------------------------------------------------------------------------
+add_library(ogr3mot_core
+  src/box.cpp
+  src/detection_validator.cpp
+  src/log_sink.cpp
+  src/object_class.cpp)
+target_include_directories(ogr3mot_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  ${EIGEN3_INCLUDE_DIR} ${PCL_INCLUDE_DIRS})
+target_link_libraries(ogr3mot_core PUBLIC ${PCL_LIBRARIES} nlohmann_json::nlohmann_json)
+target_compile_options(ogr3mot_core PRIVATE -Wall -Wextra)
+
+# ---- libtorch boundary (the only code that sees torch) ----------------------------------------
+add_library(ogr3mot_torch src/torch_model.cpp)
+target_link_libraries(ogr3mot_torch PUBLIC ogr3mot_core ${TORCH_LIBRARIES})
+target_compile_options(ogr3mot_torch PRIVATE -Wall -Wextra)
+if(OGR3MOT_WITH_CUDA)
+  target_compile_definitions(ogr3mot_torch PUBLIC OGR3MOT_WITH_CUDA)
+  # An --as-needed linker drops libtorch_cuda (nothing references it directly), and then
+  # torch::cuda::is_available() is false at run time.
+  target_link_options(ogr3mot_torch PUBLIC "LINKER:--no-as-needed")
+endif()
+
+# ---- ROS layer ------------------------------------------------------------------------------
+add_library(ogr3mot_nodelets
+  nodelets/detection_filter.cpp
+  nodelets/detection_filter_nodelet.cpp
+  nodelets/message_conversions.cpp)
+target_include_directories(ogr3mot_nodelets PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(ogr3mot_nodelets ogr3mot_core ${catkin_LIBRARIES})
+add_dependencies(ogr3mot_nodelets ${PROJECT_NAME}_generate_messages_cpp)
+target_compile_options(ogr3mot_nodelets PRIVATE -Wall -Wextra)
+
+# ---- install ---------------------------------------------------------------------------------
+install(TARGETS ogr3mot_core ogr3mot_torch ogr3mot_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/ogr3mot/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ---- tests -----------------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  add_subdirectory(test)
+endif()

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "ogr3mot/detection.h"
+
+namespace ogr3mot {
+
+// Why a detection was not given to the tracker.
+enum class RejectReason : std::uint8_t {
+  kNonFinite = 0,        // NaN or inf in position, size, yaw, velocity or score
+  kNonPositiveSize = 1,  // width, length or height <= 0
+  kScoreOutOfRange = 2,  // score outside [0, 1]
+  kBelowMinScore = 3,    // valid, but below the configured minimum score
+  kUnknownClass = 4,     // label is not a tracked class (counted where labels are parsed)
+};
+
+inline constexpr std::size_t kNumRejectReasons = 5;
+
+std::string_view rejectReasonName(RejectReason reason);
+
+// Running counts of rejected detections by reason, for diagnostics.
+class RejectionCounter {
+ public:
+  void add(RejectReason reason, std::uint64_t count = 1);
+  std::uint64_t count(RejectReason reason) const;
+  std::uint64_t total() const;
+  void reset() { counts_.fill(0); }
+
+ private:
+  std::array<std::uint64_t, kNumRejectReasons> counts_{};
+};
+
+struct DetectionValidatorConfig {
+  double min_score = 0.0;
+};
+
+// Decides, per detection, whether it is fit for tracking. Bad input never throws: it is dropped and
+// counted, so one broken detection cannot take down a frame.
+class DetectionValidator {
+ public:
+  explicit DetectionValidator(DetectionValidatorConfig config = {}) : config_(config) {}
+
+  // std::nullopt when the detection is usable, otherwise the first reason it is not.
+  std::optional<RejectReason> check(const Detection& detection) const;
+
+  // Removes unusable detections in place, adding each rejection to counter; returns how many
+  // were removed. Keeps the order of the remaining detections.
+  std::size_t filter(std::vector<Detection>& detections, RejectionCounter& counter) const;
+
+  const DetectionValidatorConfig& config() const { return config_; }
+
+ private:
+  DetectionValidatorConfig config_;
+};
+
+}  // namespace ogr3mot

@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# Builds ogr3mot in a catkin workspace outside the source tree and runs ALL tests: GoogleTest unit
+# tests, rostests (through catkin's run_tests) and pytest. Ends with one summary line:
+#   ogr3mot tests: N passed, M failed
+# and exits non-zero if anything failed or did not run.
+# Usage: scripts/test.sh            (set-up is scripts/setup.sh; README runs both)
+# Environment: OGR3MOT_WS (workspace, default /tmp/ogr3mot_ws-<uid>), OGR3MOT_VENV,
+#              OGR3MOT_JOBS (parallel build jobs, default 2), Torch_DIR (another libtorch).
+set -euo pipefail
+
+repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+workspace="${OGR3MOT_WS:-/tmp/ogr3mot_ws-$(id -u)}"
+venv_dir="${OGR3MOT_VENV:-${repo_root}/.venv}"
+jobs="${OGR3MOT_JOBS:-2}"
+
+# catkin and the ROS tools need Debian's interpreter first on PATH (not a pyenv shim).
+export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
+
+log() { echo "[test] $*"; }
+
+"${repo_root}/scripts/make_workspace.sh" "$workspace"
+results_dir="${workspace}/build/test_results"
+rm -rf "$results_dir"
+
+cmake_args=(-DCMAKE_BUILD_TYPE=Release)
+[ -n "${Torch_DIR:-}" ] && cmake_args+=("-DTorch_DIR=${Torch_DIR}")
+
+build_failed() {
+  log "build failed: $1 (full log: ${workspace}/build.log)"
+  tail -n 40 "${workspace}/build.log"
+  echo "ogr3mot tests: 0 passed, 1 failed (build failed)"
+  exit 1
+}
+
+cd "$workspace"
+log "building in ${workspace} (-j${jobs})"
+catkin_make -j"$jobs" "${cmake_args[@]}" >"${workspace}/build.log" 2>&1 || build_failed "catkin_make"
+# Python rostests need a second configure in a fresh workspace (the cached env has an empty
+# PYTHONPATH on the first run).
+catkin_make --force-cmake -j"$jobs" "${cmake_args[@]}" >>"${workspace}/build.log" 2>&1 ||
+  build_failed "catkin_make --force-cmake"
+log "building tests"
+catkin_make -j"$jobs" tests >>"${workspace}/build.log" 2>&1 || build_failed "catkin_make tests"
+
+set +u
+# shellcheck disable=SC1091
+source "${workspace}/devel/setup.bash"
+set -u
+
+log "running GoogleTest and rostest (catkin run_tests)"
+# run_tests exits 0 even when tests fail: the result files decide (summarize below).
+catkin_make -j1 run_tests 2>&1 | grep -E "^\[ *(RUN|OK|FAILED|PASSED) *\]|^\[ROSTEST\]|FAILURE|Error" || true
+
+log "running pytest"
+mkdir -p "${results_dir}/ogr3mot"
+pytest_status=0
+"${venv_dir}/bin/python" -m pytest -q -p no:cacheprovider "${repo_root}/test/python" \
+  --junitxml="${results_dir}/ogr3mot/pytest.xml" || pytest_status=$?
+[ "$pytest_status" -le 1 ] || log "pytest exited with status ${pytest_status}"
+
+"${venv_dir}/bin/python" "${repo_root}/scripts/summarize_test_results.py" "$results_dir" \
+  --expect gtest-test_object_class --expect gtest-test_box \
+  --expect gtest-test_detection_validator --expect gtest-test_pcl_kdtree \
+  --expect gtest-test_torch_model --expect rostest-test_ros_detection_filter \
+  --expect rosunit-detection_filter_ros \
+  --expect pytest

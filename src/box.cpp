@@ -1,0 +1,14 @@
+#include "ogr3mot/box.h"
+
+#include <cmath>
+
+namespace ogr3mot {
+
+double wrapAngle(double angle) {
+  const double two_pi = 2.0 * M_PI;
+  double wrapped = std::fmod(angle + M_PI, two_pi);
+  if (wrapped < 0.0) wrapped += two_pi;
+  return wrapped - M_PI;
+}
+
+}  // namespace ogr3mot

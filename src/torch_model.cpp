@@ -1,0 +1,67 @@
+#include "ogr3mot/torch_model.h"
+
+#include <torch/cuda.h>
+
+#include <fstream>
+#include <utility>
+
+#ifdef OGR3MOT_WITH_CUDA
+#include <ATen/cuda/CUDAContext.h>
+#endif
+
+namespace ogr3mot {
+
+ComputeDevice computeDeviceFromName(const std::string& name) {
+  if (name == "cpu") return ComputeDevice::kCpu;
+  if (name == "cuda") return ComputeDevice::kCuda;
+  throw std::invalid_argument("unknown compute device '" + name + "' (expected 'cpu' or 'cuda')");
+}
+
+bool TorchModel::cudaAvailable() { return torch::cuda::is_available(); }
+
+namespace {
+
+torch::Device chooseDevice(ComputeDevice requested, LogSink& log) {
+  if (requested == ComputeDevice::kCpu) return torch::Device(torch::kCPU);
+  if (TorchModel::cudaAvailable()) return torch::Device(torch::kCUDA, 0);
+  log.log(LogLevel::kWarn,
+          "CUDA was requested but is not available (no GPU, or a CPU-only libtorch); "
+          "running the model on the CPU");
+  return torch::Device(torch::kCPU);
+}
+
+torch::jit::Module loadModule(const std::string& path, const torch::Device& device) {
+  if (!std::ifstream(path).good()) {
+    throw ModelLoadError("model file '" + path + "' does not exist or cannot be read");
+  }
+  try {
+    torch::jit::Module module = torch::jit::load(path, device);
+    module.eval();
+    return module;
+  } catch (const c10::Error& error) {
+    throw ModelLoadError("model file '" + path + "' is not a loadable TorchScript module: " +
+                         error.what_without_backtrace());
+  }
+}
+
+}  // namespace
+
+TorchModel::TorchModel(const std::string& path, ComputeDevice requested, LogSink& log)
+    : path_(path), device_(chooseDevice(requested, log)), module_(loadModule(path, device_)) {}
+
+c10::IValue TorchModel::forward(std::vector<c10::IValue> inputs) {
+  const torch::NoGradGuard no_grad;
+  return module_.forward(std::move(inputs));
+}
+
+std::string TorchModel::deviceDescription() const {
+  if (!device_.is_cuda()) return "cpu";
+#ifdef OGR3MOT_WITH_CUDA
+  const cudaDeviceProp* properties = at::cuda::getDeviceProperties(device_.index());
+  return device_.str() + " (" + properties->name + ")";
+#else
+  return device_.str();
+#endif
+}
+
+}  // namespace ogr3mot

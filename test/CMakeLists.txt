@@ -1,0 +1,31 @@
+# GoogleTest unit tests of the ROS-free core (no roscore needed) and rostests of the nodelets.
+find_package(rostest REQUIRED)
+
+# TorchScript fixture scripted by Python at build time, loaded by the C++ test.
+set(SEGMENT_SUM_MODEL ${CMAKE_CURRENT_BINARY_DIR}/segment_sum.pt)
+set(SEGMENT_SUM_EXPECTED ${CMAKE_CURRENT_BINARY_DIR}/segment_sum_expected.json)
+add_custom_command(
+  OUTPUT ${SEGMENT_SUM_MODEL} ${SEGMENT_SUM_EXPECTED}
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_segment_sum_model.py
+          --model ${SEGMENT_SUM_MODEL} --expected ${SEGMENT_SUM_EXPECTED}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_segment_sum_model.py
+  COMMENT "Scripting the TorchScript test fixture")
+add_custom_target(ogr3mot_test_fixtures DEPENDS ${SEGMENT_SUM_MODEL} ${SEGMENT_SUM_EXPECTED})
+
+function(ogr3mot_unit_test name)
+  catkin_add_gtest(${name} unit/${name}.cpp)
+  target_link_libraries(${name} ${ARGN} ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(${name} PRIVATE
+    OGR3MOT_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+endfunction()
+
+ogr3mot_unit_test(test_object_class ogr3mot_core)
+ogr3mot_unit_test(test_box ogr3mot_core)
+ogr3mot_unit_test(test_detection_validator ogr3mot_core)
+ogr3mot_unit_test(test_pcl_kdtree ogr3mot_core)
+ogr3mot_unit_test(test_torch_model ogr3mot_torch)
+add_dependencies(test_torch_model ogr3mot_test_fixtures)
+
+add_rostest_gtest(test_detection_filter_ros ros/detection_filter.test ros/test_detection_filter.cpp)
+target_link_libraries(test_detection_filter_ros ${catkin_LIBRARIES})
+add_dependencies(test_detection_filter_ros ${PROJECT_NAME}_generate_messages_cpp ogr3mot_nodelets)
