@@ -37,10 +37,20 @@ catkin_package(
 
 # ---- ROS-free core ---------------------------------------------------------------------------
 add_library(ogr3mot_core
+  src/assignment_search.cpp
   src/box.cpp
   src/detection_validator.cpp
+  src/frame_window.cpp
+  src/graph_builder.cpp
+  src/heuristic_classifier.cpp
+  src/kalman_bank.cpp
   src/log_sink.cpp
-  src/object_class.cpp)
+  src/object_class.cpp
+  src/oracle_classifier.cpp
+  src/track_record.cpp
+  src/track_updater.cpp
+  src/tracker.cpp
+  src/tracking_graph.cpp)
 target_include_directories(ogr3mot_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   ${EIGEN3_INCLUDE_DIR} ${PCL_INCLUDE_DIRS})

@@ -1,0 +1,22 @@
+#pragma once
+
+#include "ogr3mot/tracking_graph.h"
+
+namespace ogr3mot {
+
+// Assigns every detection node, detection edge and track edge of a graph the probability that it
+// is active (Sec. 3.2 "Classification"). Implementations: NmpClassifier (the learned model),
+// OracleClassifier (ground truth) and HeuristicClassifier (normalised distances).
+class Classifier {
+ public:
+  virtual ~Classifier() = default;
+  virtual void classify(const TrackingGraph& graph, GraphScores& scores) = 0;
+
+  GraphScores classify(const TrackingGraph& graph) {
+    GraphScores scores;
+    classify(graph, scores);
+    return scores;
+  }
+};
+
+}  // namespace ogr3mot

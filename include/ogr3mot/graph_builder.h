@@ -1,0 +1,77 @@
+#pragma once
+
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/point_types.h>
+
+#include <array>
+#include <vector>
+
+#include "ogr3mot/frame_window.h"
+#include "ogr3mot/object_class.h"
+#include "ogr3mot/track_record.h"
+#include "ogr3mot/tracking_graph.h"
+
+namespace ogr3mot {
+
+// Graph truncation of one class, in seconds and metres so one config serves any frame rate.
+struct ClassGate {
+  // Fastest plausible speed (m/s): detections dt apart are joined only within
+  // max_speed * dt + detection_margin (bird's-eye distance).
+  double max_speed = 20.0;
+  double detection_margin = 2.0;  // detection noise allowance (m)
+  // Track node <-> detection distance limit (m), when gate_track_edges is on.
+  double track_edge_gate = 5.0;
+};
+
+struct GraphBuilderConfig {
+  std::array<ClassGate, kNumObjectClasses> gates{};
+  // Off for detectors without velocity (PointRCNN): velocity features are zero and the
+  // constant-velocity edge features use zero velocity.
+  bool use_velocity = true;
+  // Our additions to the paper, both on by default (nuScenes forbids class changes):
+  bool track_edges_same_class_only = true;
+  bool gate_track_edges = true;
+};
+
+// Builds the tracking graph of Sec. 3.1 from the frame window and the active tracks. Detection
+// edges come from a per-class PCL KD-tree radius search (the truncation), so the cost grows as
+// N log N in detections. Buffers and trees are members and reused from frame to frame.
+class GraphBuilder {
+ public:
+  explicit GraphBuilder(GraphBuilderConfig config);
+
+  void build(const FrameWindow& window, const std::vector<TrackRecord>& tracks,
+             TrackingGraph& graph);
+
+  const GraphBuilderConfig& config() const { return config_; }
+
+  // Gate of a detection edge between detections of `object_class` dt seconds apart.
+  double detectionEdgeGate(ObjectClass object_class, double dt) const;
+
+ private:
+  struct ClassIndex {
+    pcl::PointCloud<pcl::PointXYZ>::Ptr cloud;
+    std::vector<std::int64_t> node_of_point;
+    pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  };
+
+  void addDetectionNodes(const FrameWindow& window, TrackingGraph& graph);
+  void addTrackNodes(const FrameWindow& window, const std::vector<TrackRecord>& tracks,
+                     TrackingGraph& graph);
+  void indexDetections();
+  void addDetectionEdges(const FrameWindow& window, TrackingGraph& graph);
+  void addTrackEdges(TrackingGraph& graph);
+
+  GraphBuilderConfig config_;
+  // Per-node scratch copied from the window for fast access while building edges.
+  std::vector<const Detection*> node_detection_;
+  std::vector<double> node_time_;
+  std::vector<Box3D> track_node_box_;
+  std::vector<ObjectClass> track_node_class_;
+  Eigen::Vector3d center_ = Eigen::Vector3d::Zero();
+  std::array<ClassIndex, kNumObjectClasses> class_index_;
+  std::vector<int> search_indices_;
+  std::vector<float> search_distances_;
+};
+
+}  // namespace ogr3mot

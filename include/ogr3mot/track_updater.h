@@ -1,0 +1,91 @@
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "ogr3mot/assignment_search.h"
+#include "ogr3mot/frame_window.h"
+#include "ogr3mot/kalman_bank.h"
+#include "ogr3mot/track.h"
+#include "ogr3mot/track_record.h"
+#include "ogr3mot/tracking_graph.h"
+
+namespace ogr3mot {
+
+struct TrackUpdaterConfig {
+  // Sec. 3.2: elements with probability >= 0.5 are active.
+  float node_threshold = 0.5F;
+  float edge_threshold = 0.5F;
+  // Termination (Sec. 3.2): a track is ended once it has not been updated for this long
+  // (1.5 s = the paper's three steps at 2 Hz).
+  double max_time_since_update = 1.5;
+  // Keeps the exhaustive assignment search small: the candidates of a track per frame are the
+  // detections behind its most probable active track edges.
+  std::size_t max_candidates_per_frame = 6;
+  std::uint32_t seed = 0;  // for Algorithm 1's random tie-break
+  KalmanConfig kalman;
+};
+
+// What the updater decided for one track in the last step.
+struct TrackAssignment {
+  std::uint32_t track_id = 0;
+  std::vector<std::int64_t> nodes;  // detection nodes of the graph, any frame slot
+  int quality = 0;                  // Gamma: active detection edges inside the assignment
+  bool updated = false;             // the assignment held a newest-frame detection
+};
+
+// Owns the tracks and their Kalman bank, and turns classified graphs into track updates:
+// Algorithm 1 (greedy assignment by descending track age), the two-step initialisation, and
+// termination (all Sec. 3.2 / Suppl. A.2).
+class TrackUpdater {
+ public:
+  explicit TrackUpdater(TrackUpdaterConfig config);
+
+  // Kalman prediction of every track to the newest frame, dt seconds after the last one.
+  void predict(double dt);
+
+  // One step on the graph of `window` built from tracks(). `now` is the newest frame's time.
+  void apply(const TrackingGraph& graph, const GraphScores& scores, const FrameWindow& window);
+
+  void reset();
+
+  const std::vector<TrackRecord>& tracks() const { return records_; }
+  const KalmanBank& bank() const { return bank_; }
+  // Newest-frame detections waiting for confirmation in the next step.
+  const std::vector<DetectionRef>& preliminary() const { return preliminary_; }
+  const std::vector<TrackAssignment>& lastAssignments() const { return assignments_; }
+  std::size_t lastTerminated() const { return last_terminated_; }
+  std::size_t lastInitialised() const { return last_initialised_; }
+
+  // Snapshot of a track for output. tracking_score = mean score of its matched detections, scaled
+  // down linearly with the time since its last update (1 when updated in the newest frame).
+  Track snapshot(std::size_t index, double now) const;
+
+ private:
+  void assignDetections(const TrackingGraph& graph, const GraphScores& scores,
+                        const FrameWindow& window);
+  void initialiseTracks(const TrackingGraph& graph, const GraphScores& scores,
+                        const FrameWindow& window);
+  void terminateTracks(double now);
+  void recordPosteriors(const FrameWindow& window);
+  void addTrack(const Detection& newest, const Detection& earlier, double earlier_time,
+                std::int64_t earlier_sequence, double now);
+
+  TrackUpdaterConfig config_;
+  KalmanBank bank_;
+  std::vector<TrackRecord> records_;  // records_[i] belongs to bank_ slot i
+  std::vector<DetectionRef> preliminary_;
+  std::uint32_t next_id_ = 1;
+  std::mt19937 rng_;
+
+  // Per-step scratch, reused.
+  ActiveEdgeSet active_edges_;
+  std::vector<bool> used_;
+  std::vector<TrackAssignment> assignments_;
+  std::vector<AssignmentCandidate> candidates_;
+  std::size_t last_terminated_ = 0;
+  std::size_t last_initialised_ = 0;
+};
+
+}  // namespace ogr3mot

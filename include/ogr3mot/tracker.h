@@ -1,0 +1,86 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "ogr3mot/classifier.h"
+#include "ogr3mot/detection_validator.h"
+#include "ogr3mot/frame_window.h"
+#include "ogr3mot/graph_builder.h"
+#include "ogr3mot/log_sink.h"
+#include "ogr3mot/track.h"
+#include "ogr3mot/track_updater.h"
+
+namespace ogr3mot {
+
+struct TrackerConfig {
+  std::size_t window_frames = 3;  // T (Sec. 3.3: T = 3 in all experiments)
+  // A frame older than the last by more than this (a bag loop, a replay) resets the tracker; a
+  // duplicate or slightly older frame is rejected and counted.
+  double reset_on_jump_back = 1.0;
+  // Also report tracks that were not matched in the newest frame (Kalman-predicted boxes).
+  bool output_coasting_tracks = false;
+  DetectionValidatorConfig validator;
+  GraphBuilderConfig graph;
+  TrackUpdaterConfig updater;
+};
+
+enum class FrameOutcome {
+  kTracked,
+  kTrackedAfterReset,   // time jumped back beyond the threshold: tracks were dropped first
+  kRejectedOutOfOrder,  // duplicate or slightly older timestamp: nothing changed
+};
+
+// Wall time spent per stage, summed over frames (the stages of the paper's runtime table).
+struct StageTimes {
+  double graph_build = 0.0;
+  double classify = 0.0;
+  double update = 0.0;
+  std::uint64_t frames = 0;
+};
+
+struct TrackerCounters {
+  std::uint64_t frames_tracked = 0;
+  std::uint64_t frames_rejected_out_of_order = 0;
+  std::uint64_t resets = 0;
+  RejectionCounter detections;  // detections dropped by the validator, by reason
+};
+
+// One online tracking step per frame (ARCHITECTURE.md): predict, window, graph, classify, update.
+class Tracker {
+ public:
+  Tracker(TrackerConfig config, std::unique_ptr<Classifier> classifier, LogSink& log);
+
+  FrameOutcome step(const Frame& frame);
+  // The tracks reported after the last tracked frame.
+  const std::vector<Track>& tracks() const { return output_; }
+  void reset();
+
+  const TrackerCounters& counters() const { return counters_; }
+  const StageTimes& stageTimes() const { return times_; }
+  const TrackingGraph& lastGraph() const { return graph_; }
+  const GraphScores& lastScores() const { return scores_; }
+  const TrackUpdater& updater() const { return updater_; }
+  const TrackerConfig& config() const { return config_; }
+
+ private:
+  TrackerConfig config_;
+  std::unique_ptr<Classifier> classifier_;
+  LogSink& log_;
+  DetectionValidator validator_;
+  FrameWindow window_;
+  GraphBuilder builder_;
+  TrackUpdater updater_;
+  TrackingGraph graph_;
+  GraphScores scores_;
+  Frame validated_;
+  std::vector<Track> output_;
+  std::int64_t next_sequence_ = 0;
+  bool has_last_ = false;
+  double last_timestamp_ = 0.0;
+  TrackerCounters counters_;
+  StageTimes times_;
+};
+
+}  // namespace ogr3mot

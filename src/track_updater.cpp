@@ -1,0 +1,255 @@
+#include "ogr3mot/track_updater.h"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+namespace ogr3mot {
+
+namespace {
+constexpr double kTimeEpsilon = 1e-6;
+
+// Index of the first node of every frame slot: nodes are ordered by slot, then detection index.
+std::vector<std::int64_t> slotStarts(const TrackingGraph& graph) {
+  std::vector<std::int64_t> starts(static_cast<std::size_t>(graph.num_frames) + 1, 0);
+  for (const std::int64_t slot : graph.detection_frame) ++starts[static_cast<std::size_t>(slot) + 1];
+  std::partial_sum(starts.begin(), starts.end(), starts.begin());
+  return starts;
+}
+}  // namespace
+
+TrackUpdater::TrackUpdater(TrackUpdaterConfig config)
+    : config_(std::move(config)), bank_(config_.kalman), rng_(config_.seed) {}
+
+void TrackUpdater::reset() {
+  bank_.clear();
+  records_.clear();
+  preliminary_.clear();
+  assignments_.clear();
+  next_id_ = 1;
+  rng_.seed(config_.seed);
+}
+
+void TrackUpdater::predict(double dt) {
+  bank_.predictAll(dt);
+  for (std::size_t i = 0; i < records_.size(); ++i) {
+    records_[i].predicted = boxOf(bank_.state(i).mean);
+  }
+}
+
+void TrackUpdater::apply(const TrackingGraph& graph, const GraphScores& scores,
+                         const FrameWindow& window) {
+  if (graph.track_ids.size() != records_.size()) {
+    throw std::logic_error("TrackUpdater::apply: graph was not built from the current tracks");
+  }
+  if (scores.detection.size() != graph.numDetections() ||
+      scores.detection_edge.size() != graph.numDetectionEdges() ||
+      scores.track_edge.size() != graph.numTrackEdges()) {
+    throw std::logic_error("TrackUpdater::apply: scores do not match the graph");
+  }
+  last_terminated_ = 0;
+  last_initialised_ = 0;
+  if (window.empty()) return;
+  assignDetections(graph, scores, window);
+  initialiseTracks(graph, scores, window);
+  terminateTracks(window.newest().timestamp);
+  recordPosteriors(window);
+}
+
+void TrackUpdater::assignDetections(const TrackingGraph& graph, const GraphScores& scores,
+                                    const FrameWindow& window) {
+  const double now = window.newest().timestamp;
+  const auto newest_slot = static_cast<std::int64_t>(graph.num_frames - 1);
+  used_.assign(graph.numDetections(), false);
+  active_edges_.assign(graph.numDetections(), graph.detection_edge_source,
+                       graph.detection_edge_target, scores.detection_edge, config_.edge_threshold);
+
+  // Active track edges as (track, probability, node), most probable first within a track.
+  struct TrackEdge {
+    std::int64_t track;
+    float probability;
+    std::int64_t node;
+  };
+  std::vector<TrackEdge> track_edges;
+  for (std::size_t e = 0; e < graph.numTrackEdges(); ++e) {
+    if (scores.track_edge[e] < config_.edge_threshold) continue;
+    track_edges.push_back({graph.track_node_track[graph.track_edge_track_node[e]],
+                           scores.track_edge[e], graph.track_edge_detection[e]});
+  }
+  std::sort(track_edges.begin(), track_edges.end(), [](const TrackEdge& a, const TrackEdge& b) {
+    return a.track != b.track ? a.track < b.track : a.probability > b.probability;
+  });
+
+  // Algorithm 1, line 2: older tracks first (they are more likely true positives).
+  std::vector<std::size_t> order(records_.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return records_[a].birth_time != records_[b].birth_time
+               ? records_[a].birth_time < records_[b].birth_time
+               : records_[a].id < records_[b].id;
+  });
+
+  assignments_.clear();
+  std::vector<std::size_t> per_slot(static_cast<std::size_t>(graph.num_frames));
+  for (const std::size_t t : order) {
+    candidates_.clear();
+    std::fill(per_slot.begin(), per_slot.end(), 0);
+    const auto first = std::lower_bound(
+        track_edges.begin(), track_edges.end(), static_cast<std::int64_t>(t),
+        [](const TrackEdge& edge, std::int64_t track) { return edge.track < track; });
+    for (auto edge = first; edge != track_edges.end() && edge->track == static_cast<std::int64_t>(t);
+         ++edge) {
+      const auto node = static_cast<std::size_t>(edge->node);
+      const auto slot = static_cast<std::size_t>(graph.detection_frame[node]);
+      if (used_[node] || per_slot[slot] >= config_.max_candidates_per_frame) continue;
+      ++per_slot[slot];
+      candidates_.push_back({edge->node, graph.detection_frame[node], graph.detection_score[node]});
+    }
+    const AssignmentChoice choice = selectAssignment(candidates_, active_edges_, rng_);
+    TrackAssignment assignment{records_[t].id, choice.nodes, choice.quality, false};
+    for (const std::int64_t node : choice.nodes) {
+      used_[static_cast<std::size_t>(node)] = true;  // Algorithm 1, line 23
+      if (graph.detection_frame[static_cast<std::size_t>(node)] != newest_slot) continue;
+      const DetectionRef& ref = graph.detection_refs[static_cast<std::size_t>(node)];
+      const Detection& detection = window.detection(ref.frame_sequence, ref.index);
+      bank_.update(t, detection);
+      TrackRecord& record = records_[t];
+      ++record.hits;
+      record.last_update_time = now;
+      record.detection_score_sum += detection.score;
+      record.addGtVote(detection.gt_instance_id.value_or(-1));
+      assignment.updated = true;
+    }
+    assignments_.push_back(std::move(assignment));
+  }
+}
+
+void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScores& scores,
+                                    const FrameWindow& window) {
+  const double now = window.newest().timestamp;
+  const std::int64_t newest_slot = graph.num_frames - 1;
+  const std::vector<std::int64_t> starts = slotStarts(graph);
+  const auto is_free_active_newest = [&](std::int64_t node) {
+    const auto n = static_cast<std::size_t>(node);
+    return graph.detection_frame[n] == newest_slot && !used_[n] &&
+           scores.detection[n] >= config_.node_threshold;
+  };
+
+  // Step two of Sec. 3.2 "Initialization": last step's preliminary detections, now in the second
+  // newest frame, become tracks when an active detection edge joins them to a free active
+  // detection of the newest frame.
+  if (graph.num_frames >= 2) {
+    const std::int64_t previous_slot = newest_slot - 1;
+    const std::int64_t previous_sequence = window.at(static_cast<std::size_t>(previous_slot)).sequence;
+    std::vector<std::int64_t> preliminary_nodes;
+    for (const DetectionRef& ref : preliminary_) {
+      if (ref.frame_sequence != previous_sequence) continue;
+      const std::int64_t node = starts[static_cast<std::size_t>(previous_slot)] + ref.index;
+      if (!used_[static_cast<std::size_t>(node)]) preliminary_nodes.push_back(node);
+    }
+    // Stronger preliminaries choose first; each newest detection confirms at most one.
+    std::stable_sort(preliminary_nodes.begin(), preliminary_nodes.end(),
+                     [&](std::int64_t a, std::int64_t b) {
+                       return graph.detection_score[a] > graph.detection_score[b];
+                     });
+    std::vector<std::int64_t> rank(graph.numDetections(), -1);
+    for (std::size_t r = 0; r < preliminary_nodes.size(); ++r) {
+      rank[static_cast<std::size_t>(preliminary_nodes[r])] = static_cast<std::int64_t>(r);
+    }
+    std::vector<std::vector<std::int64_t>> partners(preliminary_nodes.size());
+    for (std::size_t e = 0; e < graph.numDetectionEdges(); ++e) {
+      if (scores.detection_edge[e] < config_.edge_threshold) continue;
+      const std::int64_t a = graph.detection_edge_source[e];
+      const std::int64_t b = graph.detection_edge_target[e];
+      if (rank[a] >= 0 && graph.detection_frame[b] == newest_slot) partners[rank[a]].push_back(b);
+    }
+    const WindowFrame& previous_frame = window.at(static_cast<std::size_t>(previous_slot));
+    for (std::size_t r = 0; r < preliminary_nodes.size(); ++r) {
+      std::int64_t best = -1;
+      for (const std::int64_t partner : partners[r]) {
+        if (!is_free_active_newest(partner)) continue;
+        if (best < 0 || graph.detection_score[partner] > graph.detection_score[best]) best = partner;
+      }
+      if (best < 0) continue;
+      used_[static_cast<std::size_t>(best)] = true;
+      used_[static_cast<std::size_t>(preliminary_nodes[r])] = true;
+      const DetectionRef& earlier = graph.detection_refs[preliminary_nodes[r]];
+      const DetectionRef& newest = graph.detection_refs[best];
+      addTrack(window.detection(newest.frame_sequence, newest.index),
+               window.detection(earlier.frame_sequence, earlier.index), previous_frame.timestamp,
+               previous_frame.sequence, now);
+    }
+  }
+
+  // Step one: free active detections of the newest frame become preliminary tracks.
+  preliminary_.clear();
+  for (std::int64_t node = starts[newest_slot]; node < starts[newest_slot + 1]; ++node) {
+    if (is_free_active_newest(node)) preliminary_.push_back(graph.detection_refs[node]);
+  }
+}
+
+void TrackUpdater::addTrack(const Detection& newest, const Detection& earlier,
+                            double earlier_time, std::int64_t earlier_sequence, double now) {
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  if (newest.has_velocity && config_.kalman.measure_velocity) {
+    velocity.head<2>() = newest.velocity;
+  } else if (now > earlier_time) {
+    velocity.head<2>() = (newest.box.center - earlier.box.center).head<2>() / (now - earlier_time);
+  }
+  bank_.add(newest, velocity);
+  TrackRecord record;
+  record.id = next_id_++;
+  record.object_class = newest.object_class;
+  record.birth_time = earlier_time;
+  record.last_update_time = now;
+  record.hits = 2;
+  record.detection_score_sum = earlier.score + newest.score;
+  record.history.push_back({earlier_sequence, earlier.box});
+  record.predicted = newest.box;
+  record.addGtVote(earlier.gt_instance_id.value_or(-1));
+  record.addGtVote(newest.gt_instance_id.value_or(-1));
+  records_.push_back(std::move(record));
+  ++last_initialised_;
+}
+
+void TrackUpdater::terminateTracks(double now) {
+  for (std::size_t i = records_.size(); i-- > 0;) {
+    if (now - records_[i].last_update_time < config_.max_time_since_update - kTimeEpsilon) continue;
+    bank_.erase(i);
+    records_[i] = std::move(records_.back());
+    records_.pop_back();
+    ++last_terminated_;
+  }
+}
+
+void TrackUpdater::recordPosteriors(const FrameWindow& window) {
+  const std::int64_t sequence = window.newest().sequence;
+  // The next graph holds this frame and the T-2 before it as past frames.
+  const std::size_t keep = window.capacity() > 1 ? window.capacity() - 1 : 0;
+  for (std::size_t i = 0; i < records_.size(); ++i) {
+    std::vector<BoxAtFrame>& history = records_[i].history;
+    history.push_back({sequence, boxOf(bank_.state(i).mean)});
+    if (history.size() > keep) history.erase(history.begin(), history.end() - keep);
+  }
+}
+
+Track TrackUpdater::snapshot(std::size_t index, double now) const {
+  const TrackRecord& record = records_.at(index);
+  const KalmanState& state = bank_.state(index);
+  Track track;
+  track.id = record.id;
+  track.box = boxOf(state.mean);
+  track.velocity = state.mean.segment<3>(kVx);
+  track.object_class = record.object_class;
+  track.age = now - record.birth_time;
+  track.time_since_update = now - record.last_update_time;
+  track.hits = record.hits;
+  const double mean_score = record.hits > 0 ? record.detection_score_sum / record.hits : 0.0;
+  track.tracking_score =
+      mean_score * std::max(0.0, 1.0 - track.time_since_update / config_.max_time_since_update);
+  track.position_covariance = state.covariance.block<3, 3>(kX, kX);
+  track.velocity_covariance = state.covariance.block<3, 3>(kVx, kVx);
+  return track;
+}
+
+}  // namespace ogr3mot

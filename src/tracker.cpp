@@ -1,0 +1,89 @@
+#include "ogr3mot/tracker.h"
+
+#include <chrono>
+#include <sstream>
+#include <stdexcept>
+
+namespace ogr3mot {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+constexpr double kUpdatedEpsilon = 1e-6;
+}  // namespace
+
+Tracker::Tracker(TrackerConfig config, std::unique_ptr<Classifier> classifier, LogSink& log)
+    : config_(std::move(config)),
+      classifier_(std::move(classifier)),
+      log_(log),
+      validator_(config_.validator),
+      window_(config_.window_frames),
+      builder_(config_.graph),
+      updater_(config_.updater) {
+  if (!classifier_) throw std::invalid_argument("Tracker needs a classifier");
+}
+
+void Tracker::reset() {
+  window_.clear();
+  updater_.reset();
+  output_.clear();
+  has_last_ = false;
+}
+
+FrameOutcome Tracker::step(const Frame& frame) {
+  FrameOutcome outcome = FrameOutcome::kTracked;
+  if (has_last_ && frame.timestamp <= last_timestamp_) {
+    const double back = last_timestamp_ - frame.timestamp;
+    if (back <= config_.reset_on_jump_back) {
+      ++counters_.frames_rejected_out_of_order;
+      std::ostringstream message;
+      message << "rejected a frame at t=" << frame.timestamp << " s: not newer than the last ("
+              << last_timestamp_ << " s)";
+      log_.log(LogLevel::kWarn, message.str());
+      return FrameOutcome::kRejectedOutOfOrder;
+    }
+    std::ostringstream message;
+    message << "time jumped back by " << back << " s (more than " << config_.reset_on_jump_back
+            << " s): resetting the tracker, " << updater_.tracks().size() << " tracks dropped";
+    log_.log(LogLevel::kWarn, message.str());
+    reset();
+    ++counters_.resets;
+    outcome = FrameOutcome::kTrackedAfterReset;
+  }
+
+  validated_.timestamp = frame.timestamp;
+  validated_.ego_pose = frame.ego_pose;
+  validated_.detections.assign(frame.detections.begin(), frame.detections.end());
+  validator_.filter(validated_.detections, counters_.detections);
+
+  const Clock::time_point build_start = Clock::now();
+  if (has_last_) updater_.predict(frame.timestamp - last_timestamp_);
+  window_.push(next_sequence_++, validated_);
+  builder_.build(window_, updater_.tracks(), graph_);
+  times_.graph_build += secondsSince(build_start);
+
+  const Clock::time_point classify_start = Clock::now();
+  classifier_->classify(graph_, scores_);
+  times_.classify += secondsSince(classify_start);
+
+  const Clock::time_point update_start = Clock::now();
+  updater_.apply(graph_, scores_, window_);
+  output_.clear();
+  for (std::size_t i = 0; i < updater_.tracks().size(); ++i) {
+    const double since_update = frame.timestamp - updater_.tracks()[i].last_update_time;
+    if (since_update < kUpdatedEpsilon || config_.output_coasting_tracks) {
+      output_.push_back(updater_.snapshot(i, frame.timestamp));
+    }
+  }
+  times_.update += secondsSince(update_start);
+  ++times_.frames;
+
+  has_last_ = true;
+  last_timestamp_ = frame.timestamp;
+  ++counters_.frames_tracked;
+  return outcome;
+}
+
+}  // namespace ogr3mot
