@@ -25,6 +25,8 @@ ogr3mot_unit_test(test_detection_validator ogr3mot_core)
 ogr3mot_unit_test(test_pcl_kdtree ogr3mot_core)
 ogr3mot_unit_test(test_kalman_bank ogr3mot_core)
 ogr3mot_unit_test(test_graph_builder ogr3mot_core)
+ogr3mot_unit_test(test_assignment_search ogr3mot_core)
+ogr3mot_unit_test(test_tracker ogr3mot_core)
 ogr3mot_unit_test(test_torch_model ogr3mot_torch)
 add_dependencies(test_torch_model ogr3mot_test_fixtures)
 

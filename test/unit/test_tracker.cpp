@@ -1,0 +1,199 @@
+// The online loop: initialisation over two steps, greedy order by age, termination, Kalman
+// update, the time rules and bad input (Sec. 3.2, ARCHITECTURE.md "Time and frames").
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "ogr3mot/oracle_classifier.h"
+#include "ogr3mot/tracker.h"
+#include "test_helpers.h"
+
+using namespace ogr3mot;
+using test::makeDetection;
+using test::makeFrame;
+
+namespace {
+
+class SilentSink : public LogSink {
+ public:
+  void log(LogLevel level, const std::string& message) override {
+    if (level == LogLevel::kWarn) warnings.push_back(message);
+  }
+  std::vector<std::string> warnings;
+};
+
+// Every node and edge active: only the updater's own rules decide.
+class AllActiveClassifier : public Classifier {
+ public:
+  using Classifier::classify;
+  void classify(const TrackingGraph& graph, GraphScores& scores) override {
+    scores.detection.assign(graph.numDetections(), 1.0F);
+    scores.detection_edge.assign(graph.numDetectionEdges(), 1.0F);
+    scores.track_edge.assign(graph.numTrackEdges(), 1.0F);
+  }
+};
+
+TrackerConfig config2Hz() {
+  TrackerConfig config;
+  config.updater.max_time_since_update = 1.5;
+  return config;
+}
+
+Detection car(double x, double y, std::int64_t gt, double score = 0.8) {
+  return makeDetection(x, y, ObjectClass::kCar, score, gt);
+}
+
+}  // namespace
+
+TEST(Tracker, InitialisationTakesTwoStepsAndEstimatesVelocityFromThePositions) {
+  SilentSink sink;
+  Tracker tracker(config2Hz(), std::make_unique<OracleClassifier>(), sink);
+  tracker.step(makeFrame(0.0, {car(0.0, 0.0, 1)}));
+  EXPECT_TRUE(tracker.tracks().empty());  // step one: only a preliminary track
+  ASSERT_EQ(tracker.updater().preliminary().size(), 1u);
+
+  tracker.step(makeFrame(0.5, {car(1.0, 0.5, 1)}));
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  const Track& track = tracker.tracks()[0];
+  EXPECT_EQ(track.id, 1u);
+  EXPECT_EQ(track.hits, 2u);
+  EXPECT_DOUBLE_EQ(track.age, 0.5);
+  EXPECT_DOUBLE_EQ(track.box.center.x(), 1.0);
+  EXPECT_DOUBLE_EQ(track.velocity.x(), 2.0);
+  EXPECT_DOUBLE_EQ(track.velocity.y(), 1.0);
+  EXPECT_NEAR(track.tracking_score, 0.8, 1e-12);
+  EXPECT_TRUE(tracker.updater().preliminary().empty());
+}
+
+TEST(Tracker, UnconfirmedPreliminariesAndInactiveDetectionsMakeNoTrack) {
+  SilentSink sink;
+  Tracker tracker(config2Hz(), std::make_unique<OracleClassifier>(), sink);
+  tracker.step(makeFrame(0.0, {car(0.0, 0.0, 1), makeDetection(30, 0)}));  // 2nd: false positive
+  EXPECT_EQ(tracker.updater().preliminary().size(), 1u);  // inactive node is not preliminary
+  tracker.step(makeFrame(0.5, {car(50.0, 0.0, 2)}));      // not joined: preliminary dropped
+  EXPECT_TRUE(tracker.tracks().empty());
+  ASSERT_EQ(tracker.updater().preliminary().size(), 1u);
+  EXPECT_EQ(tracker.updater().preliminary()[0].frame_sequence, 1);
+}
+
+TEST(Tracker, ConfirmedTrackIsUpdatedThroughAlgorithmOne) {
+  SilentSink sink;
+  Tracker tracker(config2Hz(), std::make_unique<OracleClassifier>(), sink);
+  for (int k = 0; k < 6; ++k) {
+    tracker.step(makeFrame(0.5 * k, {car(1.0 * k, 0.0, 1), car(20.0, 1.0 * k, 2)}));
+  }
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  for (const Track& track : tracker.tracks()) {
+    EXPECT_EQ(track.hits, 6u);
+    EXPECT_DOUBLE_EQ(track.time_since_update, 0.0);
+  }
+  const auto& assignments = tracker.updater().lastAssignments();
+  ASSERT_EQ(assignments.size(), 2u);
+  EXPECT_EQ(assignments[0].nodes.size(), 3u);  // one detection in each of the T = 3 frames
+  EXPECT_EQ(assignments[0].quality, 3);
+  EXPECT_NEAR(tracker.tracks()[0].velocity.x(), 2.0, 0.2);
+}
+
+TEST(Tracker, OlderTracksChooseFirst) {
+  SilentSink sink;
+  Tracker tracker(config2Hz(), std::make_unique<AllActiveClassifier>(), sink);
+  tracker.step(makeFrame(0.0, {car(0.0, 0.0, 1)}));
+  tracker.step(makeFrame(0.5, {car(0.0, 0.0, 1)}));  // track 1 born at t = 0
+  tracker.step(makeFrame(1.0, {car(0.0, 0.0, 1), car(0.0, 3.0, 2)}));
+  tracker.step(makeFrame(1.5, {car(0.0, 0.0, 1), car(0.0, 3.0, 2)}));  // track 2 born at t = 1
+  ASSERT_EQ(tracker.updater().tracks().size(), 2u);
+  // One detection halfway between them: both have active track edges to it; the older takes it.
+  tracker.step(makeFrame(2.0, {car(0.0, 1.5, 1)}));
+  const auto& assignments = tracker.updater().lastAssignments();
+  ASSERT_EQ(assignments.size(), 2u);
+  EXPECT_EQ(assignments[0].track_id, 1u);
+  EXPECT_TRUE(assignments[0].updated);
+  EXPECT_EQ(assignments[1].track_id, 2u);
+  EXPECT_FALSE(assignments[1].updated);
+}
+
+TEST(Tracker, TrackEndsAfterMaxTimeSinceUpdateAndCoastsUntilThen) {
+  SilentSink sink;
+  TrackerConfig config = config2Hz();
+  config.output_coasting_tracks = true;
+  Tracker tracker(config, std::make_unique<OracleClassifier>(), sink);
+  tracker.step(makeFrame(0.0, {car(0.0, 0.0, 1)}));
+  tracker.step(makeFrame(0.5, {car(1.0, 0.0, 1)}));
+  for (const double t : {1.0, 1.5}) {
+    tracker.step(makeFrame(t, {}));
+    ASSERT_EQ(tracker.tracks().size(), 1u) << t;
+    EXPECT_GT(tracker.tracks()[0].time_since_update, 0.0);
+    EXPECT_LT(tracker.tracks()[0].tracking_score, 0.8);  // coasting lowers the score
+  }
+  EXPECT_NEAR(tracker.tracks()[0].box.center.x(), 3.0, 1e-9);  // predicted at 2 m/s
+  tracker.step(makeFrame(2.0, {}));  // 1.5 s without an update: three missed steps at 2 Hz
+  EXPECT_TRUE(tracker.tracks().empty());
+  EXPECT_TRUE(tracker.updater().tracks().empty());
+  EXPECT_EQ(tracker.updater().lastTerminated(), 1u);
+}
+
+TEST(Tracker, CoastingTracksAreHiddenUnlessAskedFor) {
+  SilentSink sink;
+  Tracker tracker(config2Hz(), std::make_unique<OracleClassifier>(), sink);
+  tracker.step(makeFrame(0.0, {car(0.0, 0.0, 1)}));
+  tracker.step(makeFrame(0.5, {car(1.0, 0.0, 1)}));
+  tracker.step(makeFrame(1.0, {}));
+  EXPECT_TRUE(tracker.tracks().empty());
+  EXPECT_EQ(tracker.updater().tracks().size(), 1u);
+}
+
+TEST(Tracker, DuplicateOrSlightlyOlderFramesAreRejectedAndCounted) {
+  SilentSink sink;
+  Tracker tracker(config2Hz(), std::make_unique<OracleClassifier>(), sink);
+  tracker.step(makeFrame(10.0, {car(0.0, 0.0, 1)}));
+  tracker.step(makeFrame(10.5, {car(1.0, 0.0, 1)}));
+  EXPECT_EQ(tracker.step(makeFrame(10.5, {car(1.0, 0.0, 1)})), FrameOutcome::kRejectedOutOfOrder);
+  EXPECT_EQ(tracker.step(makeFrame(9.6, {})), FrameOutcome::kRejectedOutOfOrder);
+  EXPECT_EQ(tracker.counters().frames_rejected_out_of_order, 2u);
+  EXPECT_EQ(tracker.tracks().size(), 1u);  // nothing already tracked was lost
+  EXPECT_EQ(sink.warnings.size(), 2u);
+}
+
+TEST(Tracker, JumpBackBeyondThresholdResetsWithAWarning) {
+  SilentSink sink;
+  Tracker tracker(config2Hz(), std::make_unique<OracleClassifier>(), sink);
+  tracker.step(makeFrame(10.0, {car(0.0, 0.0, 1)}));
+  tracker.step(makeFrame(10.5, {car(1.0, 0.0, 1)}));
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_EQ(tracker.step(makeFrame(9.4, {car(5.0, 0.0, 1)})), FrameOutcome::kTrackedAfterReset);
+  EXPECT_TRUE(tracker.tracks().empty());
+  EXPECT_EQ(tracker.counters().resets, 1u);
+  ASSERT_EQ(sink.warnings.size(), 1u);
+  EXPECT_NE(sink.warnings[0].find("resetting"), std::string::npos);
+  tracker.step(makeFrame(9.9, {car(6.0, 0.0, 1)}));  // tracking resumes on the new timeline
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_EQ(tracker.tracks()[0].id, 1u);
+}
+
+TEST(Tracker, BadDetectionsAreDroppedAndCountedWhileTheRestIsTracked) {
+  SilentSink sink;
+  Tracker tracker(config2Hz(), std::make_unique<OracleClassifier>(), sink);
+  Detection nan_car = car(std::numeric_limits<double>::quiet_NaN(), 0.0, 2);
+  Detection flat_car = car(5.0, 5.0, 3);
+  flat_car.box.height = 0.0;
+  Detection bad_score = car(9.0, 9.0, 4, 7.5);
+  tracker.step(makeFrame(0.0, {car(0.0, 0.0, 1), nan_car, flat_car, bad_score}));
+  tracker.step(makeFrame(0.5, {nan_car, car(1.0, 0.0, 1)}));
+  tracker.step(makeFrame(1.0, {}));  // an empty frame is a valid frame
+  tracker.step(makeFrame(1.5, {car(3.0, 0.0, 1)}));
+  EXPECT_EQ(tracker.counters().detections.count(RejectReason::kNonFinite), 2u);
+  EXPECT_EQ(tracker.counters().detections.count(RejectReason::kNonPositiveSize), 1u);
+  EXPECT_EQ(tracker.counters().detections.count(RejectReason::kScoreOutOfRange), 1u);
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_EQ(tracker.tracks()[0].hits, 3u);
+  EXPECT_EQ(tracker.counters().frames_tracked, 4u);
+}
+
+TEST(Tracker, StageTimesAreAccumulatedPerFrame) {
+  SilentSink sink;
+  Tracker tracker(config2Hz(), std::make_unique<OracleClassifier>(), sink);
+  for (int k = 0; k < 4; ++k) tracker.step(makeFrame(0.5 * k, {car(k, 0.0, 1)}));
+  EXPECT_EQ(tracker.stageTimes().frames, 4u);
+  EXPECT_GT(tracker.stageTimes().graph_build + tracker.stageTimes().update, 0.0);
+}
