@@ -12,6 +12,8 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common kdtree)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
 # Debian's libtorch-dev by default; any other libtorch through -DTorch_DIR=<prefix>/share/cmake/Torch.
 find_package(Torch REQUIRED)
 
@@ -47,15 +49,24 @@ add_library(ogr3mot_core
   src/log_sink.cpp
   src/object_class.cpp
   src/oracle_classifier.cpp
+  src/pipeline_config.cpp
+  src/sequence_io.cpp
   src/track_record.cpp
   src/track_updater.cpp
   src/tracker.cpp
-  src/tracking_graph.cpp)
+  src/tracking_graph.cpp
+  src/tracking_results_writer.cpp)
 target_include_directories(ogr3mot_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   ${EIGEN3_INCLUDE_DIR} ${PCL_INCLUDE_DIRS})
-target_link_libraries(ogr3mot_core PUBLIC ${PCL_LIBRARIES} nlohmann_json::nlohmann_json)
+target_link_libraries(ogr3mot_core PUBLIC ${PCL_LIBRARIES} nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp)
 target_compile_options(ogr3mot_core PRIVATE -Wall -Wextra)
+
+# ---- offline CLI ----------------------------------------------------------------------------
+add_executable(ogr3mot_track src/ogr3mot_track_main.cpp)
+target_link_libraries(ogr3mot_track ogr3mot_core Threads::Threads)
+target_compile_options(ogr3mot_track PRIVATE -Wall -Wextra)
 
 # ---- libtorch boundary (the only code that sees torch) ----------------------------------------
 add_library(ogr3mot_torch src/torch_model.cpp)
@@ -79,7 +90,7 @@ add_dependencies(ogr3mot_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 target_compile_options(ogr3mot_nodelets PRIVATE -Wall -Wextra)
 
 # ---- install ---------------------------------------------------------------------------------
-install(TARGETS ogr3mot_core ogr3mot_torch ogr3mot_nodelets
+install(TARGETS ogr3mot_core ogr3mot_torch ogr3mot_nodelets ogr3mot_track
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

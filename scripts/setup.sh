@@ -54,6 +54,7 @@ pip_packages=(
   "matplotlib>=3.6,<3.10"
   "pytest>=7.2"
   "scipy>=1.10,<1.14"
+  "tabulate==0.9.0"
 )
 
 log() { echo "[setup] $*"; }

@@ -18,6 +18,7 @@ const char* levelName(LogLevel level) {
 
 void StderrLogSink::log(LogLevel level, const std::string& message) {
   if (level < min_level_) return;
+  const std::lock_guard<std::mutex> lock(mutex_);
   std::cerr << "[ogr3mot " << levelName(level) << "] " << message << '\n';
 }
 

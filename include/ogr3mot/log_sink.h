@@ -1,5 +1,6 @@
 #pragma once
 
+#include <mutex>
 #include <string>
 
 namespace ogr3mot {
@@ -14,7 +15,8 @@ class LogSink {
   virtual void log(LogLevel level, const std::string& message) = 0;
 };
 
-// Writes "[ogr3mot WARN] message" lines to stderr; messages below min_level are dropped.
+// Writes "[ogr3mot WARN] message" lines to stderr; messages below min_level are dropped. Safe to
+// share between threads (the CLI tracks scenes in parallel).
 class StderrLogSink : public LogSink {
  public:
   explicit StderrLogSink(LogLevel min_level = LogLevel::kInfo) : min_level_(min_level) {}
@@ -22,6 +24,7 @@ class StderrLogSink : public LogSink {
 
  private:
   LogLevel min_level_;
+  std::mutex mutex_;
 };
 
 }  // namespace ogr3mot

@@ -1,0 +1,40 @@
+# ogr3mot pipeline parameters (CLI --config and the tracker nodelet's ~config_file).
+# Times are seconds and distances metres, so one file serves 2 Hz, 10 Hz and 20 Hz input.
+# This file: nuScenes-like detectors with velocity (CenterPoint, MEGVII), 7 classes.
+
+window_frames: 3              # T, frames in the graph (paper: 3)
+reset_on_jump_back: 1.0       # a frame this much older than the last resets the tracker
+output_coasting_tracks: false # also report tracks not matched in the newest frame
+min_score: 0.0                # detections below this score never reach the graph
+
+classifier: heuristic         # heuristic | oracle (needs ground truth) | nmp
+model_path: ""                # TorchScript model for nmp (relative to this file)
+device: cuda                  # cuda | cpu; cuda falls back to cpu without a GPU
+
+graph:
+  use_velocity: true                 # false for detectors without velocity (PointRCNN)
+  track_edges_same_class_only: true  # our addition: nuScenes forbids class changes
+  gate_track_edges: true             # our addition: classes.*.track_edge_gate
+
+updater:
+  node_threshold: 0.5           # paper: active at >= 0.5
+  edge_threshold: 0.5
+  max_time_since_update: 1.5    # termination (paper: 3 steps at 2 Hz = 1.5 s)
+  max_candidates_per_frame: 6   # bounds Algorithm 1's exhaustive search
+  seed: 0                       # random tie-break of Algorithm 1
+
+heuristic:
+  min_active_score: 0.3         # heuristic classifier: detections at or above are active
+
+# Graph truncation per class: a detection edge exists within max_speed * dt + detection_margin
+# (bird's-eye distance); a track edge within track_edge_gate.
+classes:
+  car:        {max_speed: 20.0, detection_margin: 2.0, track_edge_gate: 4.0}
+  bus:        {max_speed: 15.0, detection_margin: 3.0, track_edge_gate: 5.0}
+  truck:      {max_speed: 20.0, detection_margin: 3.0, track_edge_gate: 5.0}
+  trailer:    {max_speed: 15.0, detection_margin: 3.0, track_edge_gate: 5.0}
+  motorcycle: {max_speed: 20.0, detection_margin: 1.5, track_edge_gate: 3.0}
+  bicycle:    {max_speed: 10.0, detection_margin: 1.5, track_edge_gate: 2.5}
+  pedestrian: {max_speed: 3.0,  detection_margin: 1.0, track_edge_gate: 1.5}
+
+kalman_noise_file: kalman_noise_default.yaml

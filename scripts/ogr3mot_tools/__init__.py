@@ -1,0 +1,1 @@
+"""Python tools of ogr3mot: the sequence format, dataset converters, evaluation and baselines."""

@@ -1,0 +1,247 @@
+// ogr3mot_track: the offline tracker. Sequence files in, one nuScenes tracking results JSON out,
+// scenes tracked in parallel, per-stage timing at the end (the stages of the paper's Table 4).
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "ogr3mot/heuristic_classifier.h"
+#include "ogr3mot/oracle_classifier.h"
+#include "ogr3mot/pipeline_config.h"
+#include "ogr3mot/sequence_io.h"
+#include "ogr3mot/tracker.h"
+#include "ogr3mot/tracking_results_writer.h"
+
+namespace fs = std::filesystem;
+using namespace ogr3mot;
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: ogr3mot_track --config FILE --output FILE [options] INPUT...
+
+Tracks every scene of the given sequence files (or folders of *.json sequence files) online and
+writes one nuScenes tracking results JSON with every sample of every scene.
+
+  --config FILE       pipeline YAML (config/tracker.yaml documents every key)
+  --output FILE       nuScenes tracking results JSON to write
+  --classifier NAME   heuristic | oracle (overrides the config's 'classifier'; oracle reads the
+                      ground-truth ids in the sequence files)
+  --jobs N            scenes tracked in parallel (default: number of cores)
+  --timing FILE       also write the per-stage timing summary as JSON
+  --quiet             no progress line
+  --help              this text
+)";
+
+struct Options {
+  std::string config;
+  std::string output;
+  std::string classifier;
+  std::string timing;
+  unsigned jobs = std::max(1U, std::thread::hardware_concurrency());
+  bool quiet = false;
+  std::vector<std::string> inputs;
+};
+
+[[noreturn]] void usageError(const std::string& message) {
+  std::cerr << "ogr3mot_track: " << message << "\n\n" << kUsage;
+  std::exit(2);
+}
+
+Options parseOptions(int argc, char** argv) {
+  Options options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usageError(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::cout << kUsage;
+      std::exit(0);
+    } else if (arg == "--config") {
+      options.config = value();
+    } else if (arg == "--output") {
+      options.output = value();
+    } else if (arg == "--classifier") {
+      options.classifier = value();
+    } else if (arg == "--timing") {
+      options.timing = value();
+    } else if (arg == "--jobs") {
+      const int jobs = std::atoi(value().c_str());
+      if (jobs < 1) usageError("--jobs must be a positive number");
+      options.jobs = static_cast<unsigned>(jobs);
+    } else if (arg == "--quiet") {
+      options.quiet = true;
+    } else if (!arg.empty() && arg[0] == '-') {
+      usageError("unknown option " + arg);
+    } else {
+      options.inputs.push_back(arg);
+    }
+  }
+  if (options.config.empty()) usageError("--config is required");
+  if (options.output.empty()) usageError("--output is required");
+  if (options.inputs.empty()) usageError("no input sequence files");
+  return options;
+}
+
+std::vector<std::string> sequenceFiles(const std::vector<std::string>& inputs) {
+  std::vector<std::string> files;
+  for (const std::string& input : inputs) {
+    if (fs::is_directory(input)) {
+      std::vector<std::string> in_dir;
+      for (const auto& entry : fs::directory_iterator(input)) {
+        if (entry.path().extension() == ".json") in_dir.push_back(entry.path().string());
+      }
+      std::sort(in_dir.begin(), in_dir.end());
+      files.insert(files.end(), in_dir.begin(), in_dir.end());
+    } else if (fs::exists(input)) {
+      files.push_back(input);
+    } else {
+      throw std::runtime_error(input + ": no such file or folder");
+    }
+  }
+  return files;
+}
+
+std::unique_ptr<Classifier> makeClassifier(const PipelineConfig& config) {
+  if (config.classifier == "heuristic") {
+    return std::make_unique<HeuristicClassifier>(config.tracker.graph, config.heuristic);
+  }
+  if (config.classifier == "oracle") return std::make_unique<OracleClassifier>();
+  throw ConfigError("classifier '" + config.classifier +
+                    "' is not available in ogr3mot_track (expected heuristic or oracle)");
+}
+
+struct SceneResult {
+  std::string scene;
+  std::vector<std::string> sample_tokens;
+  std::vector<std::vector<Track>> tracks;  // per sample
+  StageTimes times;
+  TrackerCounters counters;
+  std::string error;
+};
+
+SceneResult trackScene(const std::string& file, const PipelineConfig& config, LogSink& log) {
+  SceneResult result;
+  try {
+    const Sequence sequence = readSequence(file);
+    result.scene = sequence.scene;
+    TrackerConfig tracker_config = config.tracker;
+    if (!sequence.detector_has_velocity) tracker_config.graph.use_velocity = false;
+    Tracker tracker(tracker_config, makeClassifier(config), log);
+    for (const SequenceFrame& frame : sequence.frames) {
+      tracker.step(frame.frame);
+      result.sample_tokens.push_back(frame.sample_token);
+      result.tracks.push_back(tracker.tracks());
+    }
+    result.times = tracker.stageTimes();
+    result.counters = tracker.counters();
+  } catch (const std::exception& error) {
+    result.error = error.what();
+  }
+  return result;
+}
+
+void printTiming(const std::vector<SceneResult>& results, double wall_s, const Options& options) {
+  StageTimes total;
+  std::uint64_t rejected = 0;
+  for (const SceneResult& r : results) {
+    total.graph_build += r.times.graph_build;
+    total.classify += r.times.classify;
+    total.update += r.times.update;
+    total.frames += r.times.frames;
+    rejected += r.counters.detections.total();
+  }
+  const double frames = std::max<double>(1.0, static_cast<double>(total.frames));
+  const auto ms = [&](double seconds) { return 1000.0 * seconds / frames; };
+  const double complete = total.graph_build + total.classify + total.update;
+  std::cerr << std::fixed << std::setprecision(3) << "\nper-frame time over " << total.frames
+            << " frames (" << results.size() << " scenes, one core per scene)\n"
+            << "  stage              ms/frame\n"
+            << "  graph generation   " << ms(total.graph_build) << "\n"
+            << "  classification     " << ms(total.classify) << "\n"
+            << "  post-processing    " << ms(total.update) << "\n"
+            << "  complete           " << ms(complete) << "\n"
+            << "wall time " << wall_s << " s, detections rejected " << rejected << "\n";
+  if (!options.timing.empty()) {
+    const nlohmann::json timing = {
+        {"frames", total.frames},
+        {"scenes", results.size()},
+        {"graph_build_ms_per_frame", ms(total.graph_build)},
+        {"classify_ms_per_frame", ms(total.classify)},
+        {"update_ms_per_frame", ms(total.update)},
+        {"complete_ms_per_frame", ms(complete)},
+        {"wall_s", wall_s},
+        {"rejected_detections", rejected},
+    };
+    std::ofstream(options.timing) << timing.dump(2) << '\n';
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options options = parseOptions(argc, argv);
+  try {
+    PipelineConfig config = loadPipelineConfig(options.config);
+    if (!options.classifier.empty()) config.classifier = options.classifier;
+    makeClassifier(config);  // fail on a bad classifier before any work
+    const std::vector<std::string> files = sequenceFiles(options.inputs);
+    StderrLogSink log(LogLevel::kWarn);
+
+    std::vector<SceneResult> results(files.size());
+    std::atomic<std::size_t> next{0};
+    std::atomic<std::size_t> done{0};
+    std::mutex progress_mutex;
+    const auto start = std::chrono::steady_clock::now();
+    const auto worker = [&] {
+      for (std::size_t i = next++; i < files.size(); i = next++) {
+        results[i] = trackScene(files[i], config, log);
+        const std::size_t finished = ++done;
+        if (!options.quiet) {
+          const std::lock_guard<std::mutex> lock(progress_mutex);
+          std::cerr << "\r[ogr3mot_track] " << finished << "/" << files.size() << " scenes"
+                    << std::flush;
+        }
+      }
+    };
+    std::vector<std::thread> workers;
+    for (unsigned j = 0; j < std::min<std::size_t>(options.jobs, files.size()); ++j) {
+      workers.emplace_back(worker);
+    }
+    for (std::thread& t : workers) t.join();
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    int failed = 0;
+    TrackingResultsWriter writer(options.output);
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      if (!results[i].error.empty()) {
+        std::cerr << "\nogr3mot_track: " << results[i].error << '\n';
+        ++failed;
+        continue;
+      }
+      for (std::size_t s = 0; s < results[i].sample_tokens.size(); ++s) {
+        writer.addSample(results[i].sample_tokens[s], results[i].scene, results[i].tracks[s]);
+      }
+    }
+    writer.close();
+    printTiming(results, wall_s, options);
+    std::cerr << "wrote " << writer.samplesWritten() << " samples to " << options.output;
+    if (writer.boxesDropped() > 0) std::cerr << " (" << writer.boxesDropped() << " boxes over the 500 limit)";
+    std::cerr << '\n';
+    if (failed > 0) {
+      std::cerr << "ogr3mot_track: " << failed << " of " << files.size() << " scenes failed\n";
+      return 1;
+    }
+    return 0;
+  } catch (const std::exception& error) {
+    std::cerr << "ogr3mot_track: " << error.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,176 @@
+#include "ogr3mot/pipeline_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <set>
+
+namespace ogr3mot {
+
+namespace {
+
+// Typed access to one YAML mapping that remembers which keys were read, so leftovers (typos)
+// can be reported.
+class Section {
+ public:
+  Section(const std::string& file, std::string name, YAML::Node node)
+      : file_(file), name_(std::move(name)), node_(std::move(node)) {
+    if (node_ && !node_.IsMap()) fail("must be a mapping");
+  }
+
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw ConfigError(file_ + ": " + name_ + ": " + problem);
+  }
+
+  template <typename T>
+  void read(const char* key, T& value) {
+    seen_.insert(key);
+    if (!node_ || !node_[key]) return;
+    try {
+      value = node_[key].as<T>();
+    } catch (const YAML::Exception&) {
+      fail(std::string("'") + key + "' has the wrong type");
+    }
+  }
+
+  template <int N>
+  void readVector(const char* key, Eigen::Matrix<double, N, 1>& value) {
+    std::vector<double> list;
+    read(key, list);
+    if (!node_ || !node_[key]) return;
+    if (list.size() != N) fail(std::string("'") + key + "' needs " + std::to_string(N) + " values");
+    for (int k = 0; k < N; ++k) value(k) = list[static_cast<std::size_t>(k)];
+  }
+
+  Section child(const char* key) {
+    seen_.insert(key);
+    return Section(file_, name_ + "." + key, node_ ? node_[key] : YAML::Node());
+  }
+
+  // Per-class subsections: every key must be a class name.
+  template <typename Visit>
+  void forEachClass(Visit visit) {
+    if (!node_) return;
+    for (const auto& entry : node_) {
+      const std::string name = entry.first.as<std::string>();
+      const std::optional<ObjectClass> object_class = classFromName(name);
+      if (!object_class) fail("unknown class '" + name + "'");
+      seen_.insert(name);
+      Section section(file_, name_ + "." + name, entry.second);
+      visit(*object_class, section);
+      section.finish();
+    }
+  }
+
+  void finish() const {
+    if (!node_) return;
+    for (const auto& entry : node_) {
+      const std::string key = entry.first.as<std::string>();
+      if (seen_.count(key) == 0) fail("unknown key '" + key + "'");
+    }
+  }
+
+ private:
+  std::string file_;
+  std::string name_;
+  YAML::Node node_;
+  std::set<std::string> seen_;
+};
+
+YAML::Node loadYaml(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw ConfigError(path + ": no such configuration file");
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::Exception& error) {
+    throw ConfigError(path + ": not valid YAML: " + error.what());
+  }
+}
+
+std::string besideFile(const std::string& file, const std::string& relative) {
+  if (relative.empty() || std::filesystem::path(relative).is_absolute()) return relative;
+  return (std::filesystem::path(file).parent_path() / relative).string();
+}
+
+}  // namespace
+
+void loadKalmanNoise(const std::string& path, KalmanConfig& config) {
+  Section root(path, "kalman noise", loadYaml(path));
+  root.read("correct_yaw_flips", config.correct_yaw_flips);
+  root.read("measure_velocity", config.measure_velocity);
+  std::string source;
+  root.read("source", source);  // provenance written by the estimation script
+  Section classes = root.child("classes");
+  classes.forEachClass([&](ObjectClass object_class, Section& section) {
+    KalmanClassNoise& noise = config.noise[classIndex(object_class)];
+    section.readVector<kStateDim>("initial", noise.initial);
+    section.readVector<kStateDim>("process_per_second", noise.process_per_second);
+    section.readVector<kBoxMeasurementDim>("box_measurement", noise.box_measurement);
+    section.readVector<2>("velocity_measurement", noise.velocity_measurement);
+  });
+  classes.finish();
+  root.finish();
+}
+
+namespace {
+
+// Applies one file's keys over `config`; `extends: other.yaml` applies that file first.
+void applyPipelineFile(const std::string& path, PipelineConfig& config, int depth) {
+  if (depth > 8) throw ConfigError(path + ": 'extends' nests too deep (a cycle?)");
+  TrackerConfig& tracker = config.tracker;
+  Section root(path, "top level", loadYaml(path));
+  std::string base;
+  root.read("extends", base);
+  if (!base.empty()) applyPipelineFile(besideFile(path, base), config, depth + 1);
+  const std::string previous_model = config.model_path;
+  root.read("window_frames", tracker.window_frames);
+  root.read("reset_on_jump_back", tracker.reset_on_jump_back);
+  root.read("output_coasting_tracks", tracker.output_coasting_tracks);
+  root.read("min_score", tracker.validator.min_score);
+  root.read("classifier", config.classifier);
+  root.read("model_path", config.model_path);
+  root.read("device", config.device);
+  if (config.model_path != previous_model) config.model_path = besideFile(path, config.model_path);
+  if (tracker.window_frames < 1) root.fail("'window_frames' must be at least 1");
+
+  Section graph = root.child("graph");
+  graph.read("use_velocity", tracker.graph.use_velocity);
+  graph.read("track_edges_same_class_only", tracker.graph.track_edges_same_class_only);
+  graph.read("gate_track_edges", tracker.graph.gate_track_edges);
+  graph.finish();
+
+  Section updater = root.child("updater");
+  updater.read("node_threshold", tracker.updater.node_threshold);
+  updater.read("edge_threshold", tracker.updater.edge_threshold);
+  updater.read("max_time_since_update", tracker.updater.max_time_since_update);
+  updater.read("max_candidates_per_frame", tracker.updater.max_candidates_per_frame);
+  updater.read("seed", tracker.updater.seed);
+  updater.finish();
+
+  Section heuristic = root.child("heuristic");
+  heuristic.read("min_active_score", config.heuristic.min_active_score);
+  heuristic.finish();
+
+  Section classes = root.child("classes");
+  classes.forEachClass([&](ObjectClass object_class, Section& section) {
+    ClassGate& gate = tracker.graph.gates[classIndex(object_class)];
+    section.read("max_speed", gate.max_speed);
+    section.read("detection_margin", gate.detection_margin);
+    section.read("track_edge_gate", gate.track_edge_gate);
+  });
+  classes.finish();
+
+  std::string kalman_file;
+  root.read("kalman_noise_file", kalman_file);
+  root.finish();
+  if (!kalman_file.empty()) loadKalmanNoise(besideFile(path, kalman_file), tracker.updater.kalman);
+}
+
+}  // namespace
+
+PipelineConfig loadPipelineConfig(const std::string& path) {
+  PipelineConfig config;
+  applyPipelineFile(path, config, 0);
+  return config;
+}
+
+}  // namespace ogr3mot
