@@ -54,7 +54,7 @@ catkin_make -j1 run_tests 2>&1 | grep -E "^\[ *(RUN|OK|FAILED|PASSED) *\]|^\[ROS
 log "running pytest"
 mkdir -p "${results_dir}/ogr3mot"
 pytest_status=0
-"${venv_dir}/bin/python" -m pytest -q -p no:cacheprovider "${repo_root}/test/python" \
+OGR3MOT_DEVEL="${workspace}/devel" "${venv_dir}/bin/python" -m pytest -q -p no:cacheprovider "${repo_root}/test/python" \
   --junitxml="${results_dir}/ogr3mot/pytest.xml" || pytest_status=$?
 [ "$pytest_status" -le 1 ] || log "pytest exited with status ${pytest_status}"
 

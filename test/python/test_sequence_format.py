@@ -1,0 +1,76 @@
+"""The sequence format: Python round trip, the C++ reader on Python-written files, clear errors."""
+from __future__ import annotations
+
+import json
+import subprocess
+
+import pytest
+from conftest import linear_scene, ogr3mot_binary
+from ogr3mot_tools.sequence import SequenceFormatError, read_sequence, sequence_to_json, write_sequence
+
+
+def test_python_round_trip(tmp_path, scene) -> None:
+    path = tmp_path / "scene.json"
+    write_sequence(scene, path)
+    assert read_sequence(path) == scene
+
+
+def test_cpp_tracker_reads_python_written_files(tmp_path) -> None:
+    paths = []
+    for name in ("scene-a", "scene-b"):
+        path = tmp_path / f"{name}.json"
+        write_sequence(linear_scene(name), path)
+        paths.append(path)
+    config = tmp_path / "tracker.yaml"
+    config.write_text("classifier: oracle\n")
+    results = tmp_path / "results.json"
+    run = subprocess.run([str(ogr3mot_binary()), "--config", str(config), "--output", str(results),
+                          "--quiet", *map(str, paths)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    submission = json.loads(results.read_text())
+    assert len(submission["results"]) == 40  # every sample, also the first (no tracks yet)
+    assert submission["results"]["scene-a-000000"] == []
+    last = submission["results"]["scene-b-000019"]
+    assert len(last) == 3
+    assert {box["tracking_name"] for box in last} == {"car"}
+    assert all(isinstance(box["tracking_score"], float) for box in last)
+    assert len({box["tracking_id"] for box in last}) == 3
+    assert "graph generation" in run.stderr and "post-processing" in run.stderr
+
+
+def broken(tmp_path, scene, mutate) -> str:
+    data = sequence_to_json(scene)
+    mutate(data)
+    path = tmp_path / "broken.json"
+    path.write_text(json.dumps(data))
+    return str(path)
+
+
+@pytest.mark.parametrize("mutate, message", [
+    (lambda d: d["frames"][2]["detections"][1].pop("score"), "frames[2].detections[1]: missing field 'score'"),
+    (lambda d: d["frames"][0]["detections"][0].update(**{"class": "Car"}), "frames[0].detections[0]: unknown class 'Car'"),
+    (lambda d: d["frames"][1]["detections"][0].update(size=[1.0, -2.0, 1.0]), "frames[1].detections[0]: 'size' must be positive"),
+    (lambda d: d["frames"][3].update(timestamp=0.0), "frames[3]: timestamps must increase"),
+    (lambda d: d["frames"][4]["ground_truth"][2].update(translation=[1.0, 2.0]), "frames[4].ground_truth[2]: 'translation' must be a list of 3 numbers"),
+    (lambda d: d.update(version=7), "top level: unsupported 'version'"),
+])
+def test_bad_records_name_the_file_and_record_in_python_and_cpp(tmp_path, scene, mutate, message) -> None:
+    path = broken(tmp_path, scene, mutate)
+    with pytest.raises(SequenceFormatError) as error:
+        read_sequence(path)
+    assert f"{path}: {message}" in str(error.value)
+
+    config = tmp_path / "tracker.yaml"
+    config.write_text("classifier: heuristic\n")
+    run = subprocess.run([str(ogr3mot_binary()), "--config", str(config), "--output",
+                          str(tmp_path / "out.json"), "--quiet", path], capture_output=True, text=True)
+    assert run.returncode == 1
+    assert f"{path}: {message}" in run.stderr
+
+
+def test_nan_is_not_json(tmp_path, scene) -> None:
+    path = tmp_path / "nan.json"
+    text = json.dumps(sequence_to_json(scene)).replace('"yaw": 0.0', '"yaw": NaN', 1)
+    path.write_text(text)
+    with pytest.raises(SequenceFormatError, match="not valid JSON"):
+        read_sequence(path)
