@@ -88,7 +88,7 @@ YAML::Node loadYaml(const std::string& path) {
 
 std::string besideFile(const std::string& file, const std::string& relative) {
   if (relative.empty() || std::filesystem::path(relative).is_absolute()) return relative;
-  return (std::filesystem::path(file).parent_path() / relative).string();
+  return (std::filesystem::path(file).parent_path() / relative).lexically_normal().string();
 }
 
 }  // namespace

@@ -16,7 +16,8 @@ function(ogr3mot_unit_test name)
   catkin_add_gtest(${name} unit/${name}.cpp)
   target_link_libraries(${name} ${ARGN} ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(${name} PRIVATE
-    OGR3MOT_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+    OGR3MOT_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+    OGR3MOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
 ogr3mot_unit_test(test_object_class ogr3mot_core)
@@ -27,6 +28,8 @@ ogr3mot_unit_test(test_kalman_bank ogr3mot_core)
 ogr3mot_unit_test(test_graph_builder ogr3mot_core)
 ogr3mot_unit_test(test_assignment_search ogr3mot_core)
 ogr3mot_unit_test(test_tracker ogr3mot_core)
+ogr3mot_unit_test(test_sequence_io ogr3mot_core)
+ogr3mot_unit_test(test_pipeline_config ogr3mot_core)
 ogr3mot_unit_test(test_torch_model ogr3mot_torch)
 add_dependencies(test_torch_model ogr3mot_test_fixtures)
 

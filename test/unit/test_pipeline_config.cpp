@@ -1,0 +1,85 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "ogr3mot/pipeline_config.h"
+
+using namespace ogr3mot;
+namespace fs = std::filesystem;
+
+namespace {
+class PipelineConfigTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(OGR3MOT_TEST_BINARY_DIR) / "config_test";
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path path = dir_ / name;
+    std::ofstream(path) << text;
+    return path.string();
+  }
+  fs::path dir_;
+};
+
+std::string errorOf(const std::string& path) {
+  try {
+    loadPipelineConfig(path);
+  } catch (const ConfigError& error) {
+    return error.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_F(PipelineConfigTest, ShippedConfigsLoad) {
+  const fs::path config_dir = fs::path(OGR3MOT_SOURCE_DIR) / "config";
+  const PipelineConfig nuscenes = loadPipelineConfig((config_dir / "tracker.yaml").string());
+  EXPECT_TRUE(nuscenes.tracker.graph.use_velocity);
+  EXPECT_EQ(nuscenes.tracker.window_frames, 3u);
+  EXPECT_DOUBLE_EQ(nuscenes.tracker.graph.gates[classIndex(ObjectClass::kPedestrian)].max_speed, 3.0);
+  EXPECT_DOUBLE_EQ(nuscenes.tracker.updater.kalman.noise[classIndex(ObjectClass::kCar)]
+                       .velocity_measurement(0), 0.5);
+  const PipelineConfig kitti = loadPipelineConfig((config_dir / "tracker_kitti.yaml").string());
+  EXPECT_FALSE(kitti.tracker.graph.use_velocity);  // the only difference
+  EXPECT_DOUBLE_EQ(kitti.tracker.graph.gates[classIndex(ObjectClass::kBus)].detection_margin, 3.0);
+}
+
+TEST_F(PipelineConfigTest, ExtendsOverridesOnlyTheGivenKeysAndPathsAreRelative) {
+  write("noise.yaml", "classes:\n  car:\n    velocity_measurement: [0.7, 0.8]\n");
+  write("base.yaml",
+        "window_frames: 4\nmodel_path: models/m.pt\nkalman_noise_file: noise.yaml\n"
+        "classes:\n  car: {max_speed: 11.0, track_edge_gate: 3.0}\n");
+  fs::create_directories(dir_ / "derived");
+  const std::string derived =
+      write("derived/child.yaml", "extends: ../base.yaml\nclasses:\n  car: {max_speed: 12.0}\n");
+  const PipelineConfig config = loadPipelineConfig(derived);
+  EXPECT_EQ(config.tracker.window_frames, 4u);
+  const ClassGate& car = config.tracker.graph.gates[classIndex(ObjectClass::kCar)];
+  EXPECT_DOUBLE_EQ(car.max_speed, 12.0);
+  EXPECT_DOUBLE_EQ(car.track_edge_gate, 3.0);
+  EXPECT_EQ(config.model_path, (dir_ / "models/m.pt").string());
+  EXPECT_DOUBLE_EQ(
+      config.tracker.updater.kalman.noise[classIndex(ObjectClass::kCar)].velocity_measurement(1),
+      0.8);
+}
+
+TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
+  const std::string typo = write("typo.yaml", "updater:\n  max_time_since_updat: 2.0\n");
+  EXPECT_NE(errorOf(typo).find("typo.yaml: top level.updater: unknown key 'max_time_since_updat'"),
+            std::string::npos);
+  const std::string bad_class = write("class.yaml", "classes:\n  van: {max_speed: 3}\n");
+  EXPECT_NE(errorOf(bad_class).find("unknown class 'van'"), std::string::npos);
+  const std::string bad_type = write("type.yaml", "window_frames: three\n");
+  EXPECT_NE(errorOf(bad_type).find("'window_frames' has the wrong type"), std::string::npos);
+  const std::string bad_noise =
+      write("noise_user.yaml", "kalman_noise_file: short.yaml\n");
+  write("short.yaml", "classes:\n  car:\n    initial: [1, 2]\n");
+  EXPECT_NE(errorOf(bad_noise).find("'initial' needs 11 values"), std::string::npos);
+  EXPECT_NE(errorOf((dir_ / "missing.yaml").string()).find("no such configuration file"),
+            std::string::npos);
+  const std::string loop = write("loop.yaml", "extends: loop.yaml\n");
+  EXPECT_NE(errorOf(loop).find("cycle"), std::string::npos);
+}
