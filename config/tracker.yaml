@@ -4,7 +4,7 @@
 
 window_frames: 3              # T, frames in the graph (paper: 3)
 reset_on_jump_back: 1.0       # a frame this much older than the last resets the tracker
-output_coasting_tracks: false # also report tracks not matched in the newest frame
+output_coasting_tracks: true  # also report tracks not matched in the newest frame (docs/benchmarks.md)
 min_score: 0.0                # detections below this score never reach the graph
 
 classifier: heuristic         # heuristic | oracle (needs ground truth) | nmp

@@ -27,6 +27,7 @@ from ogr3mot_tools.sequence import TRACKING_CLASSES, Box, read_sequence  # noqa:
 
 DEFAULTS = Path(__file__).resolve().parents[1] / "config" / "kalman_noise_default.yaml"
 MIN_SAMPLES = 20  # fewer samples than this keep the default of the class
+PROCESS_FLOOR = 1e-4  # keeps every state correctable (ground-truth sizes never change)
 
 
 def wrap(angle: np.ndarray | float) -> np.ndarray | float:
@@ -155,7 +156,7 @@ def estimate(stats: dict[str, Statistics], defaults: dict, sources: list[str]) -
                 estimated.append(f"velocity measurement ({len(s.velocity_measurement)})")
             process = Statistics.variance(s.process)
             if process is not None:
-                noise["process_per_second"] = np.maximum(process, 1e-6).tolist()
+                noise["process_per_second"] = np.maximum(process, PROCESS_FLOOR).tolist()
                 estimated.append(f"process ({len(s.process)})")
             first_velocity = Statistics.variance(s.initial_velocity)
             if first_velocity is not None:

@@ -10,16 +10,12 @@ from collections import defaultdict
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
-from scipy.optimize import linear_sum_assignment
-
+from .matching import match_detections
 from .sequence import Box, Detection, Frame, GroundTruth, Sequence
 
 FRAME_PERIOD_S = 0.1  # KITTI runs at 10 Hz
 CLASS_OF_KITTI_TYPE = {"Car": "car", "Pedestrian": "pedestrian", "Cyclist": "bicycle"}
 CLASS_OF_POINTRCNN_ID = {1: "pedestrian", 2: "car", 3: "bicycle"}
-# Detection <-> ground truth matching gate (bird's-eye centre distance, m), per class.
-MATCH_GATE_M = {"car": 2.0, "pedestrian": 1.0, "bicycle": 1.5}
 # The AB3DMOT split restricted to the 17 training sequences that have labels here.
 SPLITS = {
     "kitti_train": ["0000", "0002", "0003", "0004", "0005", "0007", "0009", "0017", "0020"],
@@ -103,23 +99,6 @@ def read_pointrcnn(paths: list[Path]) -> dict[int, list[Detection]]:
             detections[int(f[0])].append(Detection(camera_box_to_z_up(h, w, l, x, y, z, ry),
                                                    CLASS_OF_POINTRCNN_ID[type_id], score_to_unit(score)))
     return detections
-
-
-def match_detections(detections: list[Detection], truth: list[_LabelledBox]) -> None:
-    """Labels detections with their ground-truth instance: Hungarian assignment on bird's-eye
-    centre distance within each class, pairs beyond the class gate left unmatched."""
-    for object_class, gate in MATCH_GATE_M.items():
-        det_index = [i for i, d in enumerate(detections) if d.object_class == object_class]
-        gt_index = [j for j, g in enumerate(truth) if g.object_class == object_class]
-        if not det_index or not gt_index:
-            continue
-        det_xy = np.array([detections[i].box.translation[:2] for i in det_index])
-        gt_xy = np.array([truth[j].box.translation[:2] for j in gt_index])
-        cost = np.linalg.norm(det_xy[:, None, :] - gt_xy[None, :, :], axis=2)
-        rows, cols = linear_sum_assignment(np.where(cost <= gate, cost, 1e6))
-        for r, c in zip(rows, cols):
-            if cost[r, c] <= gate:
-                detections[det_index[r]].gt_instance = truth[gt_index[c]].instance
 
 
 def _velocities(labels: dict[int, list[_LabelledBox]]) -> dict[tuple[int, str], tuple[float, float]]:

@@ -129,3 +129,19 @@ def write_nuscenes_dataset(dataroot: str | Path, version: str, sequences: Iterab
     with open(table_dir / "splits.json", "w") as f:
         json.dump(splits, f, indent=1)
     return table_dir
+
+
+def write_detection_results(path: str | Path, sequences: Iterable[Sequence]) -> None:
+    """The sequences' detections as a nuScenes detection submission (every sample a key)."""
+    results = {}
+    for sequence in sequences:
+        for frame in sequence.frames:
+            results[frame.sample_token] = [{
+                "sample_token": frame.sample_token, "translation": list(d.box.translation),
+                "size": list(d.box.size), "rotation": yaw_to_quaternion(d.box.yaw),
+                "velocity": list(d.velocity) if d.velocity is not None else [0.0, 0.0],
+                "detection_name": d.object_class, "detection_score": d.score, "attribute_name": ""}
+                for d in frame.detections]
+    with open(path, "w") as f:
+        json.dump({"meta": {"use_camera": False, "use_lidar": True, "use_radar": False, "use_map": False,
+                            "use_external": False}, "results": results}, f)

@@ -52,7 +52,7 @@ def test_recovers_injected_measurement_and_process_noise(tmp_path) -> None:
     assert car["initial"][:7] == pytest.approx((MEASUREMENT_STD ** 2).tolist(), rel=0.1)
     assert car["process_per_second"][7] == pytest.approx(VELOCITY_PROCESS_PER_SECOND, rel=0.1)
     assert car["process_per_second"][8] == pytest.approx(VELOCITY_PROCESS_PER_SECOND, rel=0.1)
-    assert car["process_per_second"][0] < 1e-4  # positions move exactly with the velocity
+    assert car["process_per_second"][0] <= 1e-4  # positions move exactly with the velocity
     # Velocity from two noisy detections dt apart, against the velocity that carries the track on:
     # 2 Var(x) / dt^2 + q dt (60 tracks only, hence the wide tolerance).
     expected = 2 * 0.3 ** 2 / DT ** 2 + VELOCITY_PROCESS_PER_SECOND * DT
