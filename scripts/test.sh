@@ -58,9 +58,9 @@ OGR3MOT_DEVEL="${workspace}/devel" "${venv_dir}/bin/python" -m pytest -q -p no:c
   --junitxml="${results_dir}/ogr3mot/pytest.xml" || pytest_status=$?
 [ "$pytest_status" -le 1 ] || log "pytest exited with status ${pytest_status}"
 
-"${venv_dir}/bin/python" "${repo_root}/scripts/summarize_test_results.py" "$results_dir" \
-  --expect gtest-test_object_class --expect gtest-test_box \
-  --expect gtest-test_detection_validator --expect gtest-test_pcl_kdtree \
-  --expect gtest-test_torch_model --expect rostest-test_ros_detection_filter \
-  --expect rosunit-detection_filter_ros \
-  --expect pytest
+# Every GoogleTest source must have produced a result file (a crashed or unbuilt test counts).
+expected=(--expect pytest --expect rostest-test_ros_detection_filter --expect rosunit-detection_filter_ros)
+for source in "${repo_root}"/test/unit/test_*.cpp; do
+  expected+=(--expect "gtest-$(basename "$source" .cpp)")
+done
+"${venv_dir}/bin/python" "${repo_root}/scripts/summarize_test_results.py" "$results_dir" "${expected[@]}"

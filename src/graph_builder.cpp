@@ -1,5 +1,7 @@
 #include "ogr3mot/graph_builder.h"
 
+#include <pcl/kdtree/impl/kdtree_flann.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -31,11 +33,7 @@ float planarDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 
 }  // namespace
 
-GraphBuilder::GraphBuilder(GraphBuilderConfig config) : config_(std::move(config)) {
-  for (ClassIndex& index : class_index_) {
-    index.cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  }
-}
+GraphBuilder::GraphBuilder(GraphBuilderConfig config) : config_(std::move(config)) {}
 
 double GraphBuilder::detectionEdgeGate(ObjectClass object_class, double dt) const {
   const ClassGate& gate = config_.gates[classIndex(object_class)];
@@ -48,14 +46,15 @@ void GraphBuilder::build(const FrameWindow& window, const std::vector<TrackRecor
   graph.num_frames = static_cast<int>(window.size());
   addDetectionNodes(window, graph);
   addTrackNodes(window, tracks, graph);
-  indexDetections();
-  addDetectionEdges(window, graph);
+  indexDetections(window.size());
+  addDetectionEdges(graph);
   addTrackEdges(graph);
 }
 
 void GraphBuilder::addDetectionNodes(const FrameWindow& window, TrackingGraph& graph) {
   node_detection_.clear();
   node_time_.clear();
+  frame_of_node_.clear();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (std::size_t slot = 0; slot < window.size(); ++slot) {
     const WindowFrame& frame = window.at(slot);
@@ -63,6 +62,7 @@ void GraphBuilder::addDetectionNodes(const FrameWindow& window, TrackingGraph& g
       const Detection& detection = frame.detections[i];
       node_detection_.push_back(&detection);
       node_time_.push_back(frame.timestamp);
+      frame_of_node_.push_back(static_cast<std::int64_t>(slot));
       sum += detection.box.center;
       graph.detection_frame.push_back(static_cast<std::int64_t>(slot));
       graph.detection_refs.push_back({frame.sequence, static_cast<std::int32_t>(i)});
@@ -122,65 +122,97 @@ void GraphBuilder::addTrackNodes(const FrameWindow& window, const std::vector<Tr
   }
 }
 
-void GraphBuilder::indexDetections() {
-  for (ClassIndex& index : class_index_) {
+namespace {
+template <typename Index>
+void resetIndices(std::vector<Index>& indices, std::size_t size) {
+  if (indices.size() < size) indices.resize(size);
+  for (Index& index : indices) {
+    if (!index.cloud) index.cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     index.cloud->clear();
     index.node_of_point.clear();
   }
+}
+}  // namespace
+
+void GraphBuilder::indexDetections(std::size_t num_slots) {
+  resetIndices(class_index_, num_slots * kNumObjectClasses);
+  resetIndices(later_index_, num_slots * kNumObjectClasses);
   for (std::size_t node = 0; node < node_detection_.size(); ++node) {
     const Detection& detection = *node_detection_[node];
-    ClassIndex& index = class_index_[classIndex(detection.object_class)];
     // Bird's-eye search: the gate is a planar speed limit.
-    index.cloud->push_back(pcl::PointXYZ(static_cast<float>(detection.box.center.x()),
-                                         static_cast<float>(detection.box.center.y()), 0.0F));
+    const pcl::PointXYZ point(static_cast<float>(detection.box.center.x()),
+                              static_cast<float>(detection.box.center.y()), 0.0F);
+    const std::size_t c = classIndex(detection.object_class);
+    const auto slot = static_cast<std::size_t>(frame_of_node_[node]);
+    ClassIndex& index = indexOf(c, slot);
+    index.cloud->push_back(point);
     index.node_of_point.push_back(static_cast<std::int64_t>(node));
+    for (std::size_t from = 1; from <= slot && from + 1 < num_slots; ++from) {
+      ClassIndex& later = laterIndexOf(c, from);
+      later.cloud->push_back(point);
+      later.node_of_point.push_back(static_cast<std::int64_t>(node));
+    }
   }
-  for (ClassIndex& index : class_index_) {
-    if (!index.cloud->empty()) index.tree.setInputCloud(index.cloud);
+  for (std::size_t slot = 0; slot < num_slots; ++slot) {
+    for (std::size_t c = 0; c < kNumObjectClasses; ++c) {
+      ClassIndex& index = indexOf(c, slot);
+      if (!index.cloud->empty()) index.tree.setInputCloud(index.cloud);
+      ClassIndex& later = laterIndexOf(c, slot);
+      if (!later.cloud->empty()) later.tree.setInputCloud(later.cloud);
+    }
   }
 }
 
-void GraphBuilder::addDetectionEdges(const FrameWindow& window, TrackingGraph& graph) {
-  if (window.size() < 2) return;
-  const double window_span = window.newest().timestamp - window.at(0).timestamp;
+void GraphBuilder::addDetectionEdges(TrackingGraph& graph) {
+  const auto num_slots = static_cast<std::size_t>(graph.num_frames);
+  if (num_slots < 2) return;
+  const double newest_time = node_time_.empty() ? 0.0 : node_time_.back();
   for (std::size_t c = 0; c < kNumObjectClasses; ++c) {
-    ClassIndex& index = class_index_[c];
-    if (index.cloud->empty()) continue;
     const auto object_class = static_cast<ObjectClass>(c);
-    // The slack covers float rounding in the tree; the exact gate is checked per pair below.
-    const double radius = detectionEdgeGate(object_class, window_span) + 1e-3;
-    for (std::size_t point = 0; point < index.cloud->size(); ++point) {
-      const std::int64_t i = index.node_of_point[point];
-      index.tree.radiusSearch((*index.cloud)[point], radius, search_indices_, search_distances_);
-      // Sorted output keeps the edge order independent of the tree's internals.
-      std::sort(search_indices_.begin(), search_indices_.end());
-      for (const int neighbour : search_indices_) {
-        const std::int64_t j = index.node_of_point[static_cast<std::size_t>(neighbour)];
-        if (graph.detection_frame[j] <= graph.detection_frame[i]) continue;  // i is the earlier
-        const Detection& a = *node_detection_[i];
-        const Detection& b = *node_detection_[j];
-        const double dt = node_time_[j] - node_time_[i];
-        const double distance = (b.box.center - a.box.center).head<2>().norm();
-        if (distance > detectionEdgeGate(object_class, dt)) continue;
-        const bool velocity = config_.use_velocity;
-        const Eigen::Vector2d va = velocity && a.has_velocity ? a.velocity : Eigen::Vector2d::Zero();
-        const Eigen::Vector2d vb = velocity && b.has_velocity ? b.velocity : Eigen::Vector2d::Zero();
-        const Eigen::Vector3d dp = b.box.center - a.box.center;
-        const Eigen::Vector3d ds = sizeOf(b.box) - sizeOf(a.box);
-        const Eigen::Vector2d forward = dp.head<2>() - va * dt;
-        const Eigen::Vector2d backward = -dp.head<2>() + vb * dt;
-        graph.detection_edge_source.push_back(i);
-        graph.detection_edge_target.push_back(j);
-        graph.detection_edge_features.insert(
-            graph.detection_edge_features.end(),
-            {static_cast<float>(dt), static_cast<float>(dp.x()), static_cast<float>(dp.y()),
-             static_cast<float>(dp.z()), static_cast<float>(ds.x()), static_cast<float>(ds.y()),
-             static_cast<float>(ds.z()), static_cast<float>(forward.x()),
-             static_cast<float>(forward.y()), static_cast<float>(backward.x()),
-             static_cast<float>(backward.y())});
+    for (std::size_t earlier = 0; earlier + 1 < num_slots; ++earlier) {
+      const ClassIndex& sources = indexOf(c, earlier);
+      // The detections of all later slots; for the second newest slot that is the newest alone.
+      ClassIndex& targets = earlier + 2 < num_slots ? laterIndexOf(c, earlier + 1)
+                                                    : indexOf(c, num_slots - 1);
+      if (sources.cloud->empty() || targets.cloud->empty()) continue;
+      const double earlier_time = node_time_[static_cast<std::size_t>(sources.node_of_point[0])];
+      // The widest gate (to the newest frame) plus slack for float rounding in the tree; each
+      // pair's own gate is checked in addDetectionEdge.
+      const double radius = detectionEdgeGate(object_class, newest_time - earlier_time) + 1e-3;
+      for (std::size_t point = 0; point < sources.cloud->size(); ++point) {
+        targets.tree.radiusSearch((*sources.cloud)[point], radius, search_indices_,
+                                  search_distances_);
+        std::sort(search_indices_.begin(), search_indices_.end());
+        const std::int64_t i = sources.node_of_point[point];
+        for (const int neighbour : search_indices_) {
+          const std::int64_t j = targets.node_of_point[static_cast<std::size_t>(neighbour)];
+          addDetectionEdge(i, j, graph);
+        }
       }
     }
   }
+}
+
+void GraphBuilder::addDetectionEdge(std::int64_t i, std::int64_t j, TrackingGraph& graph) {
+  const Detection& a = *node_detection_[static_cast<std::size_t>(i)];
+  const Detection& b = *node_detection_[static_cast<std::size_t>(j)];
+  const Eigen::Vector3d dp = b.box.center - a.box.center;
+  const double dt = node_time_[static_cast<std::size_t>(j)] - node_time_[static_cast<std::size_t>(i)];
+  if (dp.head<2>().norm() > detectionEdgeGate(a.object_class, dt)) return;
+  const bool velocity = config_.use_velocity;
+  const Eigen::Vector2d va = velocity && a.has_velocity ? a.velocity : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d vb = velocity && b.has_velocity ? b.velocity : Eigen::Vector2d::Zero();
+  const Eigen::Vector3d ds = sizeOf(b.box) - sizeOf(a.box);
+  const Eigen::Vector2d forward = dp.head<2>() - va * dt;
+  const Eigen::Vector2d backward = -dp.head<2>() + vb * dt;
+  graph.detection_edge_source.push_back(i);
+  graph.detection_edge_target.push_back(j);
+  graph.detection_edge_features.insert(
+      graph.detection_edge_features.end(),
+      {static_cast<float>(dt), static_cast<float>(dp.x()), static_cast<float>(dp.y()),
+       static_cast<float>(dp.z()), static_cast<float>(ds.x()), static_cast<float>(ds.y()),
+       static_cast<float>(ds.z()), static_cast<float>(forward.x()), static_cast<float>(forward.y()),
+       static_cast<float>(backward.x()), static_cast<float>(backward.y())});
 }
 
 void GraphBuilder::addTrackEdges(TrackingGraph& graph) {
@@ -192,16 +224,16 @@ void GraphBuilder::addTrackEdges(TrackingGraph& graph) {
                             : std::numeric_limits<float>::max();
     const pcl::PointXYZ query(static_cast<float>(box.center.x()),
                               static_cast<float>(box.center.y()), 0.0F);
+    const auto slot = static_cast<std::size_t>(graph.track_node_frame[k]);
     for (std::size_t c = 0; c < kNumObjectClasses; ++c) {
       if (config_.track_edges_same_class_only && c != classIndex(track_class)) continue;
-      ClassIndex& index = class_index_[c];
+      ClassIndex& index = indexOf(c, slot);
       if (index.cloud->empty()) continue;
       index.tree.radiusSearch(query, gate, search_indices_, search_distances_);
       // Sorted output keeps the edge order independent of the tree's internals.
       std::sort(search_indices_.begin(), search_indices_.end());
       for (const int point : search_indices_) {
         const std::int64_t i = index.node_of_point[static_cast<std::size_t>(point)];
-        if (graph.detection_frame[i] != graph.track_node_frame[k]) continue;
         const Box3D& detection_box = node_detection_[i]->box;
         graph.track_edge_track_node.push_back(static_cast<std::int64_t>(k));
         graph.track_edge_detection.push_back(i);
@@ -216,3 +248,5 @@ void GraphBuilder::addTrackEdges(TrackingGraph& graph) {
 }
 
 }  // namespace ogr3mot
+
+template class pcl::KdTreeFLANN<pcl::PointXYZ, flann::L2<float>>;

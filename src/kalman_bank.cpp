@@ -1,29 +1,36 @@
 #include "ogr3mot/kalman_bank.h"
 
+#include <array>
 #include <cmath>
+#include <utility>
 #include <stdexcept>
 
 namespace ogr3mot {
 
 namespace {
 
+// Kalman update for a measurement of M state entries (H selects `measured`), without forming H:
+// P H^T is a column selection of P, so the update costs O(n^2 M) instead of dense products.
 template <int M>
-void kalmanUpdate(KalmanState& state, const Eigen::Matrix<double, M, kStateDim>& H,
+void kalmanUpdate(KalmanState& state, const std::array<int, M>& measured,
                   const Eigen::Matrix<double, M, 1>& innovation,
                   const Eigen::Matrix<double, M, 1>& measurement_variance) {
-  const Eigen::Matrix<double, M, M> S =
-      H * state.covariance * H.transpose() +
-      Eigen::Matrix<double, M, M>(measurement_variance.asDiagonal());
-  const Eigen::Matrix<double, kStateDim, M> K =
-      state.covariance * H.transpose() * S.ldlt().solve(Eigen::Matrix<double, M, M>::Identity());
+  Eigen::Matrix<double, kStateDim, M> PHt;
+  for (int m = 0; m < M; ++m) PHt.col(m) = state.covariance.col(measured[m]);
+  Eigen::Matrix<double, M, M> S;
+  for (int m = 0; m < M; ++m) S.row(m) = PHt.row(measured[m]);
+  S.diagonal() += measurement_variance;
+  const Eigen::Matrix<double, kStateDim, M> K = S.ldlt().solve(PHt.transpose()).transpose();
   state.mean += K * innovation;
-  // Joseph form keeps the covariance symmetric positive definite under rounding.
-  const StateMatrix I_KH = StateMatrix::Identity() - K * H;
-  state.covariance = I_KH * state.covariance * I_KH.transpose() +
-                     K * Eigen::Matrix<double, M, M>(measurement_variance.asDiagonal()) *
-                         K.transpose();
+  state.covariance -= K * PHt.transpose();
+  // Keep the covariance exactly symmetric under rounding.
+  state.covariance = 0.5 * (state.covariance + state.covariance.transpose()).eval();
   state.mean(kYaw) = wrapAngle(state.mean(kYaw));
 }
+
+constexpr std::array<int, kBoxMeasurementDim> kBoxStates = {kX, kY, kZ, kYaw, kLength, kWidth, kHeight};
+constexpr std::array<int, kBoxMeasurementDim + 2> kBoxAndVelocityStates = {
+    kX, kY, kZ, kYaw, kLength, kWidth, kHeight, kVx, kVy};
 
 }  // namespace
 
@@ -54,15 +61,18 @@ void KalmanBank::erase(std::size_t slot) {
 }
 
 void KalmanBank::predict(KalmanState& state, double dt, const KalmanClassNoise& noise) {
-  StateMatrix F = StateMatrix::Identity();
-  F(kX, kVx) = dt;
-  F(kY, kVy) = dt;
-  F(kZ, kVz) = dt;
-  F(kYaw, kYawRate) = dt;
-  state.mean = F * state.mean;
+  // F = I + dt * (rate -> value) for (x, y, z, yaw) <- (vx, vy, vz, yaw_rate): F P F^T is two
+  // row/column additions, not two dense 11x11 products.
+  constexpr std::array<std::pair<int, int>, 4> kValueRate = {
+      {{kX, kVx}, {kY, kVy}, {kZ, kVz}, {kYaw, kYawRate}}};
+  StateMatrix& P = state.covariance;
+  for (const auto& [value, rate] : kValueRate) {
+    state.mean(value) += dt * state.mean(rate);
+    P.row(value) += dt * P.row(rate);
+  }
+  for (const auto& [value, rate] : kValueRate) P.col(value) += dt * P.col(rate);
   state.mean(kYaw) = wrapAngle(state.mean(kYaw));
-  state.covariance = F * state.covariance * F.transpose();
-  state.covariance.diagonal() += noise.process_per_second * std::abs(dt);
+  P.diagonal() += noise.process_per_second * std::abs(dt);
 }
 
 void KalmanBank::predictAll(double dt) {
@@ -84,20 +94,13 @@ void KalmanBank::update(KalmanState& state, const Detection& detection,
 
   if (measure_velocity && detection.has_velocity) {
     constexpr int M = kBoxMeasurementDim + 2;
-    Eigen::Matrix<double, M, kStateDim> H = Eigen::Matrix<double, M, kStateDim>::Zero();
-    H.topLeftCorner<kBoxMeasurementDim, kBoxMeasurementDim>().setIdentity();
-    H(7, kVx) = 1.0;
-    H(8, kVy) = 1.0;
     Eigen::Matrix<double, M, 1> innovation;
     innovation << box_innovation, detection.velocity - state.mean.segment<2>(kVx);
     Eigen::Matrix<double, M, 1> variance;
     variance << noise.box_measurement, noise.velocity_measurement;
-    kalmanUpdate<M>(state, H, innovation, variance);
+    kalmanUpdate<M>(state, kBoxAndVelocityStates, innovation, variance);
   } else {
-    Eigen::Matrix<double, kBoxMeasurementDim, kStateDim> H =
-        Eigen::Matrix<double, kBoxMeasurementDim, kStateDim>::Zero();
-    H.leftCols<kBoxMeasurementDim>().setIdentity();
-    kalmanUpdate<kBoxMeasurementDim>(state, H, box_innovation, noise.box_measurement);
+    kalmanUpdate<kBoxMeasurementDim>(state, kBoxStates, box_innovation, noise.box_measurement);
   }
 }
 

@@ -155,11 +155,16 @@ void printTiming(const std::vector<SceneResult>& results, double wall_s, const O
     total.classify += r.times.classify;
     total.update += r.times.update;
     total.frames += r.times.frames;
+    total.detection_nodes += r.times.detection_nodes;
+    total.track_nodes += r.times.track_nodes;
+    total.detection_edges += r.times.detection_edges;
+    total.track_edges += r.times.track_edges;
     rejected += r.counters.detections.total();
   }
   const double frames = std::max<double>(1.0, static_cast<double>(total.frames));
   const auto ms = [&](double seconds) { return 1000.0 * seconds / frames; };
   const double complete = total.graph_build + total.classify + total.update;
+  const auto per_frame = [&](std::uint64_t count) { return static_cast<double>(count) / frames; };
   std::cerr << std::fixed << std::setprecision(3) << "\nper-frame time over " << total.frames
             << " frames (" << results.size() << " scenes, one core per scene)\n"
             << "  stage              ms/frame\n"
@@ -167,7 +172,12 @@ void printTiming(const std::vector<SceneResult>& results, double wall_s, const O
             << "  classification     " << ms(total.classify) << "\n"
             << "  post-processing    " << ms(total.update) << "\n"
             << "  complete           " << ms(complete) << "\n"
-            << "wall time " << wall_s << " s, detections rejected " << rejected << "\n";
+            << std::setprecision(1) << "graph per frame: " << per_frame(total.detection_nodes)
+            << " detection nodes, " << per_frame(total.track_nodes) << " track nodes, "
+            << per_frame(total.detection_edges) << " detection edges, "
+            << per_frame(total.track_edges) << " track edges\n"
+            << std::setprecision(3) << "wall time " << wall_s << " s, detections rejected "
+            << rejected << "\n";
   if (!options.timing.empty()) {
     const nlohmann::json timing = {
         {"frames", total.frames},
@@ -176,6 +186,10 @@ void printTiming(const std::vector<SceneResult>& results, double wall_s, const O
         {"classify_ms_per_frame", ms(total.classify)},
         {"update_ms_per_frame", ms(total.update)},
         {"complete_ms_per_frame", ms(complete)},
+        {"detection_nodes_per_frame", per_frame(total.detection_nodes)},
+        {"track_nodes_per_frame", per_frame(total.track_nodes)},
+        {"detection_edges_per_frame", per_frame(total.detection_edges)},
+        {"track_edges_per_frame", per_frame(total.track_edges)},
         {"wall_s", wall_s},
         {"rejected_detections", rejected},
     };

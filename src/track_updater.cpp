@@ -105,7 +105,7 @@ void TrackUpdater::assignDetections(const TrackingGraph& graph, const GraphScore
       ++per_slot[slot];
       candidates_.push_back({edge->node, graph.detection_frame[node], graph.detection_score[node]});
     }
-    const AssignmentChoice choice = selectAssignment(candidates_, active_edges_, rng_);
+    const AssignmentChoice& choice = search_.select(candidates_, active_edges_, rng_);
     TrackAssignment assignment{records_[t].id, choice.nodes, choice.quality, false};
     for (const std::int64_t node : choice.nodes) {
       used_[static_cast<std::size_t>(node)] = true;  // Algorithm 1, line 23

@@ -63,6 +63,10 @@ FrameOutcome Tracker::step(const Frame& frame) {
   window_.push(next_sequence_++, validated_);
   builder_.build(window_, updater_.tracks(), graph_);
   times_.graph_build += secondsSince(build_start);
+  times_.detection_nodes += graph_.numDetections();
+  times_.track_nodes += graph_.numTrackNodes();
+  times_.detection_edges += graph_.numDetectionEdges();
+  times_.track_edges += graph_.numTrackEdges();
 
   const Clock::time_point classify_start = Clock::now();
   classifier_->classify(graph_, scores_);

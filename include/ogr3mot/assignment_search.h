@@ -31,13 +31,37 @@ struct AssignmentCandidate {
 // Algorithm 1, lines 4-22, for one track: among all non-empty assignments (at most one candidate
 // per frame slot), the one with the most active detection edges inside it (quality Gamma); ties
 // go to fewer nodes, then to the highest summed detection score, then to a random choice from
-// `rng`. Returns the chosen nodes (empty when there are no candidates).
+// `rng`. The chosen nodes are empty when there are no candidates.
 struct AssignmentChoice {
   std::vector<std::int64_t> nodes;
   int quality = 0;
   int tied_candidates = 1;  // how many assignments were left for the random choice
 };
-AssignmentChoice selectAssignment(const std::vector<AssignmentCandidate>& candidates,
+
+// Runs that search with buffers kept between calls, so a frame's searches allocate nothing.
+class AssignmentSearch {
+ public:
+  // Reorders `candidates` (by frame slot).
+  const AssignmentChoice& select(std::vector<AssignmentCandidate>& candidates,
+                                 const ActiveEdgeSet& active_edges, std::mt19937& rng);
+
+ private:
+  void visit(std::size_t group, int quality, double score_sum);
+  void consider(int quality, double score_sum);
+
+  const ActiveEdgeSet* edges_ = nullptr;
+  const std::vector<AssignmentCandidate>* candidates_ = nullptr;
+  std::vector<std::size_t> group_start_;  // candidates of one slot are [start[g], start[g + 1])
+  std::vector<std::int64_t> chosen_;
+  std::vector<std::int64_t> best_;        // tied best assignments, each best_size_ long
+  int best_quality_ = -1;
+  std::size_t best_size_ = 0;
+  double best_score_sum_ = 0.0;
+  AssignmentChoice choice_;
+};
+
+// Convenience for one-off calls (tests): a fresh search.
+AssignmentChoice selectAssignment(std::vector<AssignmentCandidate> candidates,
                                   const ActiveEdgeSet& active_edges, std::mt19937& rng);
 
 }  // namespace ogr3mot

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <flann/algorithms/dist.h>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
 
@@ -34,8 +35,8 @@ struct GraphBuilderConfig {
 };
 
 // Builds the tracking graph of Sec. 3.1 from the frame window and the active tracks. Detection
-// edges come from a per-class PCL KD-tree radius search (the truncation), so the cost grows as
-// N log N in detections. Buffers and trees are members and reused from frame to frame.
+// edges come from PCL KD-tree radius searches (the truncation), one tree per class and frame, so
+// the cost grows as N log N in detections. Buffers and trees are members, reused frame to frame.
 class GraphBuilder {
  public:
   explicit GraphBuilder(GraphBuilderConfig config);
@@ -49,27 +50,43 @@ class GraphBuilder {
   double detectionEdgeGate(ObjectClass object_class, double dt) const;
 
  private:
+  // Compiled in graph_builder.cpp rather than taken precompiled from libpcl_kdtree: there FLANN
+  // wraps every single-point search in an OpenMP parallel region, which cost more than the
+  // search itself (see docs/benchmarks.md).
+  using BevTree = pcl::KdTreeFLANN<pcl::PointXYZ, flann::L2<float>>;
+  // The detections of one class in one frame slot.
   struct ClassIndex {
     pcl::PointCloud<pcl::PointXYZ>::Ptr cloud;
     std::vector<std::int64_t> node_of_point;
-    pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+    BevTree tree{false};  // unsorted results: callers sort by index
   };
+  ClassIndex& indexOf(std::size_t class_index, std::size_t slot) {
+    return class_index_[slot * kNumObjectClasses + class_index];
+  }
+  // The detections of one class in `slot` and every later slot: one search per earlier detection
+  // finds all its detection edges.
+  ClassIndex& laterIndexOf(std::size_t class_index, std::size_t slot) {
+    return later_index_[slot * kNumObjectClasses + class_index];
+  }
 
   void addDetectionNodes(const FrameWindow& window, TrackingGraph& graph);
   void addTrackNodes(const FrameWindow& window, const std::vector<TrackRecord>& tracks,
                      TrackingGraph& graph);
-  void indexDetections();
-  void addDetectionEdges(const FrameWindow& window, TrackingGraph& graph);
+  void indexDetections(std::size_t num_slots);
+  void addDetectionEdges(TrackingGraph& graph);
+  void addDetectionEdge(std::int64_t i, std::int64_t j, TrackingGraph& graph);
   void addTrackEdges(TrackingGraph& graph);
 
   GraphBuilderConfig config_;
   // Per-node scratch copied from the window for fast access while building edges.
   std::vector<const Detection*> node_detection_;
   std::vector<double> node_time_;
+  std::vector<std::int64_t> frame_of_node_;
   std::vector<Box3D> track_node_box_;
   std::vector<ObjectClass> track_node_class_;
   Eigen::Vector3d center_ = Eigen::Vector3d::Zero();
-  std::array<ClassIndex, kNumObjectClasses> class_index_;
+  std::vector<ClassIndex> class_index_;  // [slot][class], flattened
+  std::vector<ClassIndex> later_index_;  // [slot][class], flattened; slot 0 unused
   std::vector<int> search_indices_;
   std::vector<float> search_distances_;
 };

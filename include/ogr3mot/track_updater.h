@@ -81,6 +81,7 @@ class TrackUpdater {
 
   // Per-step scratch, reused.
   ActiveEdgeSet active_edges_;
+  AssignmentSearch search_;
   std::vector<bool> used_;
   std::vector<TrackAssignment> assignments_;
   std::vector<AssignmentCandidate> candidates_;

@@ -38,6 +38,11 @@ struct StageTimes {
   double classify = 0.0;
   double update = 0.0;
   std::uint64_t frames = 0;
+  // Graph sizes summed over frames, to put the times in context.
+  std::uint64_t detection_nodes = 0;
+  std::uint64_t track_nodes = 0;
+  std::uint64_t detection_edges = 0;
+  std::uint64_t track_edges = 0;
 };
 
 struct TrackerCounters {

@@ -43,7 +43,9 @@ TEST_F(PipelineConfigTest, ShippedConfigsLoad) {
   EXPECT_DOUBLE_EQ(nuscenes.tracker.updater.kalman.noise[classIndex(ObjectClass::kCar)]
                        .velocity_measurement(0), 0.5);
   const PipelineConfig kitti = loadPipelineConfig((config_dir / "tracker_kitti.yaml").string());
-  EXPECT_FALSE(kitti.tracker.graph.use_velocity);  // the only difference
+  EXPECT_FALSE(kitti.tracker.graph.use_velocity);
+  EXPECT_FALSE(kitti.tracker.output_coasting_tracks);
+  EXPECT_TRUE(nuscenes.tracker.output_coasting_tracks);
   EXPECT_DOUBLE_EQ(kitti.tracker.graph.gates[classIndex(ObjectClass::kBus)].detection_margin, 3.0);
 }
 
