@@ -18,29 +18,13 @@ export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 
 log() { echo "[test] $*"; }
 
-"${repo_root}/scripts/make_workspace.sh" "$workspace"
 results_dir="${workspace}/build/test_results"
-rm -rf "$results_dir"
-
-cmake_args=(-DCMAKE_BUILD_TYPE=Release)
-[ -n "${Torch_DIR:-}" ] && cmake_args+=("-DTorch_DIR=${Torch_DIR}")
-
-build_failed() {
-  log "build failed: $1 (full log: ${workspace}/build.log)"
-  tail -n 40 "${workspace}/build.log"
+if ! OGR3MOT_WS="$workspace" OGR3MOT_JOBS="$jobs" "${repo_root}/scripts/build_workspace.sh" --with-tests >/dev/null; then
   echo "ogr3mot tests: 0 passed, 1 failed (build failed)"
   exit 1
-}
-
+fi
+rm -rf "$results_dir"
 cd "$workspace"
-log "building in ${workspace} (-j${jobs})"
-catkin_make -j"$jobs" "${cmake_args[@]}" >"${workspace}/build.log" 2>&1 || build_failed "catkin_make"
-# Python rostests need a second configure in a fresh workspace (the cached env has an empty
-# PYTHONPATH on the first run).
-catkin_make --force-cmake -j"$jobs" "${cmake_args[@]}" >>"${workspace}/build.log" 2>&1 ||
-  build_failed "catkin_make --force-cmake"
-log "building tests"
-catkin_make -j"$jobs" tests >>"${workspace}/build.log" 2>&1 || build_failed "catkin_make tests"
 
 set +u
 # shellcheck disable=SC1091

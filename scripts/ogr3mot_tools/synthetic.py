@@ -183,4 +183,25 @@ def generate_scene(name: str, seed: int, config: SceneConfig = SceneConfig()) ->
             obj.position = obj.position + obj.speed * period * np.array([math.cos(obj.yaw), math.sin(obj.yaw)])
         ego_yaw += ego_yaw_rate * period
         ego = ego + config.ego_speed * period * np.array([math.cos(ego_yaw), math.sin(ego_yaw)])
+    return _rounded(sequence)
+
+
+def _round_box(box: Box) -> Box:
+    return Box(tuple(round(v, 3) for v in box.translation), tuple(round(v, 3) for v in box.size),
+               round(box.yaw, 4))
+
+
+def _round_pair(values: tuple[float, float] | None) -> tuple[float, float] | None:
+    return None if values is None else (round(values[0], 3), round(values[1], 3))
+
+
+def _rounded(sequence: Sequence) -> Sequence:
+    """Millimetres and 1e-4 rad are finer than any detector: rounding keeps files small."""
+    for frame in sequence.frames:
+        frame.ego_translation = tuple(round(v, 3) for v in frame.ego_translation)
+        frame.ego_rotation = tuple(round(v, 6) for v in frame.ego_rotation)
+        for d in frame.detections:
+            d.box, d.velocity, d.score = _round_box(d.box), _round_pair(d.velocity), round(d.score, 4)
+        for g in frame.ground_truth:
+            g.box, g.velocity = _round_box(g.box), _round_pair(g.velocity)
     return sequence
