@@ -42,6 +42,7 @@ add_library(ogr3mot_core
   src/assignment_search.cpp
   src/box.cpp
   src/detection_validator.cpp
+  src/duplicate_suppressor.cpp
   src/frame_window.cpp
   src/graph_builder.cpp
   src/heuristic_classifier.cpp

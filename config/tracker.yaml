@@ -23,6 +23,10 @@ updater:
   max_candidates_per_frame: 6   # bounds Algorithm 1's exhaustive search
   seed: 0                       # random tie-break of Algorithm 1
 
+cross_class_duplicates:        # the paper's failure case (iii), off by default (docs/benchmarks.md)
+  suppress: false               # drop the lower-scored of two detections of different classes ...
+  max_distance: 1.0             # ... whose centres are closer than this (m)
+
 heuristic:
   min_active_score: 0.3         # heuristic classifier: detections at or above are active
 

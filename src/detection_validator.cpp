@@ -12,6 +12,7 @@ std::string_view rejectReasonName(RejectReason reason) {
     case RejectReason::kScoreOutOfRange: return "score_out_of_range";
     case RejectReason::kBelowMinScore: return "below_min_score";
     case RejectReason::kUnknownClass: return "unknown_class";
+    case RejectReason::kCrossClassDuplicate: return "cross_class_duplicate";
   }
   return "unknown_reason";
 }

@@ -146,6 +146,11 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   updater.read("seed", tracker.updater.seed);
   updater.finish();
 
+  Section duplicates = root.child("cross_class_duplicates");
+  duplicates.read("suppress", tracker.duplicates.enabled);
+  duplicates.read("max_distance", tracker.duplicates.max_distance);
+  duplicates.finish();
+
   Section heuristic = root.child("heuristic");
   heuristic.read("min_active_score", config.heuristic.min_active_score);
   heuristic.finish();

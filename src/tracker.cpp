@@ -19,6 +19,7 @@ Tracker::Tracker(TrackerConfig config, std::unique_ptr<Classifier> classifier, L
       classifier_(std::move(classifier)),
       log_(log),
       validator_(config_.validator),
+      duplicates_(config_.duplicates),
       window_(config_.window_frames),
       builder_(config_.graph),
       updater_(config_.updater) {
@@ -57,6 +58,7 @@ FrameOutcome Tracker::step(const Frame& frame) {
   validated_.ego_pose = frame.ego_pose;
   validated_.detections.assign(frame.detections.begin(), frame.detections.end());
   validator_.filter(validated_.detections, counters_.detections);
+  duplicates_.suppress(validated_.detections, counters_.detections);
 
   const Clock::time_point build_start = Clock::now();
   if (has_last_) updater_.predict(frame.timestamp - last_timestamp_);

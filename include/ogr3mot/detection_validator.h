@@ -18,9 +18,10 @@ enum class RejectReason : std::uint8_t {
   kScoreOutOfRange = 2,  // score outside [0, 1]
   kBelowMinScore = 3,    // valid, but below the configured minimum score
   kUnknownClass = 4,     // label is not a tracked class (counted where labels are parsed)
+  kCrossClassDuplicate = 5,  // the same object also detected as another, higher-scored class
 };
 
-inline constexpr std::size_t kNumRejectReasons = 5;
+inline constexpr std::size_t kNumRejectReasons = 6;
 
 std::string_view rejectReasonName(RejectReason reason);
 

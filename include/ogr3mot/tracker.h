@@ -6,6 +6,7 @@
 
 #include "ogr3mot/classifier.h"
 #include "ogr3mot/detection_validator.h"
+#include "ogr3mot/duplicate_suppressor.h"
 #include "ogr3mot/frame_window.h"
 #include "ogr3mot/graph_builder.h"
 #include "ogr3mot/log_sink.h"
@@ -22,6 +23,7 @@ struct TrackerConfig {
   // Also report tracks that were not matched in the newest frame (Kalman-predicted boxes).
   bool output_coasting_tracks = false;
   DetectionValidatorConfig validator;
+  DuplicateSuppressorConfig duplicates;
   GraphBuilderConfig graph;
   TrackUpdaterConfig updater;
 };
@@ -74,6 +76,7 @@ class Tracker {
   std::unique_ptr<Classifier> classifier_;
   LogSink& log_;
   DetectionValidator validator_;
+  DuplicateSuppressor duplicates_;
   FrameWindow window_;
   GraphBuilder builder_;
   TrackUpdater updater_;

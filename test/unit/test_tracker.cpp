@@ -197,3 +197,26 @@ TEST(Tracker, StageTimesAreAccumulatedPerFrame) {
   EXPECT_EQ(tracker.stageTimes().frames, 4u);
   EXPECT_GT(tracker.stageTimes().graph_build + tracker.stageTimes().update, 0.0);
 }
+
+TEST(DuplicateSuppressor, DropsTheLowerScoredCrossClassTwinOnly) {
+  DuplicateSuppressor suppressor({true, 1.0});
+  std::vector<Detection> detections = {
+      makeDetection(0.0, 0.0, ObjectClass::kTruck, 0.9),
+      makeDetection(0.3, 0.2, ObjectClass::kBus, 0.5),   // twin of the truck: dropped
+      makeDetection(0.4, 0.0, ObjectClass::kTruck, 0.4),  // same class: kept
+      makeDetection(5.0, 0.0, ObjectClass::kCar, 0.3),
+      makeDetection(5.0, 1.5, ObjectClass::kPedestrian, 0.8),  // 1.5 m away: kept
+  };
+  RejectionCounter counter;
+  EXPECT_EQ(suppressor.suppress(detections, counter), 1u);
+  ASSERT_EQ(detections.size(), 4u);
+  EXPECT_EQ(detections[0].object_class, ObjectClass::kTruck);
+  EXPECT_EQ(detections[1].object_class, ObjectClass::kTruck);
+  EXPECT_EQ(counter.count(RejectReason::kCrossClassDuplicate), 1u);
+
+  DuplicateSuppressor off({false, 1.0});
+  std::vector<Detection> twins = {makeDetection(0, 0, ObjectClass::kTruck, 0.9),
+                                  makeDetection(0, 0, ObjectClass::kBus, 0.5)};
+  EXPECT_EQ(off.suppress(twins, counter), 0u);
+  EXPECT_EQ(twins.size(), 2u);
+}
