@@ -182,7 +182,6 @@ void GraphBuilder::addDetectionEdges(TrackingGraph& graph) {
       for (std::size_t point = 0; point < sources.cloud->size(); ++point) {
         targets.tree.radiusSearch((*sources.cloud)[point], radius, search_indices_,
                                   search_distances_);
-        std::sort(search_indices_.begin(), search_indices_.end());
         const std::int64_t i = sources.node_of_point[point];
         for (const int neighbour : search_indices_) {
           const std::int64_t j = targets.node_of_point[static_cast<std::size_t>(neighbour)];
@@ -230,8 +229,6 @@ void GraphBuilder::addTrackEdges(TrackingGraph& graph) {
       ClassIndex& index = indexOf(c, slot);
       if (index.cloud->empty()) continue;
       index.tree.radiusSearch(query, gate, search_indices_, search_distances_);
-      // Sorted output keeps the edge order independent of the tree's internals.
-      std::sort(search_indices_.begin(), search_indices_.end());
       for (const int point : search_indices_) {
         const std::int64_t i = index.node_of_point[static_cast<std::size_t>(point)];
         const Box3D& detection_box = node_detection_[i]->box;

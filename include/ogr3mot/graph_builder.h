@@ -58,7 +58,7 @@ class GraphBuilder {
   struct ClassIndex {
     pcl::PointCloud<pcl::PointXYZ>::Ptr cloud;
     std::vector<std::int64_t> node_of_point;
-    BevTree tree{false};  // unsorted results: callers sort by index
+    BevTree tree{false};  // results unsorted by distance: nothing needs that order
   };
   ClassIndex& indexOf(std::size_t class_index, std::size_t slot) {
     return class_index_[slot * kNumObjectClasses + class_index];

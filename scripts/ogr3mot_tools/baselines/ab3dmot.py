@@ -4,38 +4,17 @@ filter per track stepping once per frame. Values of the 2020 release: max_age 2,
 IoU threshold 0.01, P0 = 10 I with velocity variances x1000, Q = I with velocity x0.01, R = I."""
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from ..sequence import Detection
-from .common import BoxKalmanFilter, TrackOutput, iou_3d
-
-
-def _ab3dmot_noise() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    initial = np.eye(10)
-    initial[7:, 7:] *= 1000.0
-    initial *= 10.0
-    process = np.eye(10)
-    process[7:, 7:] *= 0.01
-    return initial, process, np.eye(7)
-
-
-@dataclass
-class _Track:
-    track_id: int
-    object_class: str
-    kf: BoxKalmanFilter
-    score: float
-    hits: int = 1
-    time_since_update: int = 0
+from .common import BoxKalmanFilter, FilterTrack, TrackOutput, box_filter_noise, iou_3d
 
 
 class Ab3dmotTracker:
     def __init__(self, max_age: int = 2, min_hits: int = 3, iou_threshold: float = 0.01) -> None:
         self.max_age, self.min_hits, self.iou_threshold = max_age, min_hits, iou_threshold
-        self.tracks: list[_Track] = []
+        self.tracks: list[FilterTrack] = []
         self.frame_count = 0
         self.next_id = 1
         self.last_timestamp: float | None = None
@@ -72,8 +51,8 @@ class Ab3dmotTracker:
             for i in det_index:
                 if i in matched_dets:
                     continue
-                initial, process, measurement = _ab3dmot_noise()
-                self.tracks.append(_Track(self.next_id, object_class,
+                initial, process, measurement = box_filter_noise(velocity_process_scale=0.01)
+                self.tracks.append(FilterTrack(self.next_id, object_class,
                                           BoxKalmanFilter(detections[i].box, initial, process, measurement),
                                           detections[i].score))
                 self.next_id += 1

@@ -82,6 +82,28 @@ def bev_nms(detections: list[Detection], iou_threshold: float) -> list[Detection
     return kept
 
 
+@dataclass
+class FilterTrack:
+    """A track of the Kalman-filter baselines (AB3DMOT, SimpleTrack)."""
+    track_id: int
+    object_class: str
+    kf: "BoxKalmanFilter"
+    score: float
+    hits: int = 1
+    time_since_update: int = 0
+
+
+def box_filter_noise(velocity_process_scale: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(P0, Q, R) of AB3DMOT and SimpleTrack: P0 = 10 I with velocity variances x1000, Q = I with
+    velocity variances x velocity_process_scale, R = I."""
+    initial = np.eye(10)
+    initial[7:, 7:] *= 1000.0
+    initial *= 10.0
+    process = np.eye(10)
+    process[7:, 7:] *= velocity_process_scale
+    return initial, process, np.eye(7)
+
+
 class BoxKalmanFilter:
     """State [x, y, z, yaw, l, w, h, vx, vy, vz], measurement the 7 box values, constant velocity
     over `dt`. Orientation correction as in AB3DMOT: a measured heading more than 90 degrees

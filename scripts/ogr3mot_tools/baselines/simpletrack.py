@@ -11,13 +11,11 @@ score multiplied by 0.01 per step and is output like that (SimpleTrack's result 
 writes every live track)."""
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from ..sequence import Detection
-from .common import BoxKalmanFilter, TrackOutput, bev_nms, giou_3d
+from .common import BoxKalmanFilter, FilterTrack, TrackOutput, bev_nms, box_filter_noise, giou_3d
 
 SCORE_THRESHOLD = 0.01
 MAX_AGE_SINCE_UPDATE = 2
@@ -28,29 +26,13 @@ UNMATCHED_SCORE_DECAY = 0.01
 MAX_PAIR_DISTANCE_M = 30.0
 
 
-def _default_noise() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    initial = np.eye(10)
-    initial[7:, 7:] *= 1000.0
-    initial *= 10.0
-    return initial, np.eye(10), np.eye(7)
-
-
-@dataclass
-class _Track:
-    track_id: int
-    object_class: str
-    kf: BoxKalmanFilter
-    score: float
-    time_since_update: int = 0
-
-
 class SimpleTrackTracker:
     def __init__(self) -> None:
-        self.tracks: list[_Track] = []
+        self.tracks: list[FilterTrack] = []
         self.next_id = 1
         self.last_timestamp: float | None = None
 
-    def _distance(self, detection: Detection, track: _Track) -> float:
+    def _distance(self, detection: Detection, track: FilterTrack) -> float:
         box = track.kf.box()
         dx = detection.box.translation[0] - box.translation[0]
         dy = detection.box.translation[1] - box.translation[1]
@@ -85,8 +67,8 @@ class SimpleTrackTracker:
                     matched_dets.add(det_index[r])
             for i in det_index:
                 if i not in matched_dets:
-                    initial, process, measurement = _default_noise()
-                    self.tracks.append(_Track(self.next_id, object_class,
+                    initial, process, measurement = box_filter_noise(velocity_process_scale=1.0)
+                    self.tracks.append(FilterTrack(self.next_id, object_class,
                                               BoxKalmanFilter(detections[i].box, initial, process, measurement),
                                               detections[i].score))
                     self.next_id += 1
