@@ -30,7 +30,7 @@ done
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 
 apt_packages=(
-  build-essential cmake python3 python3-venv python3-dev
+  build-essential cmake python3 python3-venv python3-dev python3-yaml
   ros-base-dev ros-base-python-dev rosbash
   python3-rostest python3-rosbag python3-roslaunch python3-rosmaster python3-rospy
   libnodeletlib-dev libnodeletlib-tools pluginlib-dev
