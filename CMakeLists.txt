@@ -8,7 +8,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib std_msgs geometry_msgs message_generation)
+  roscpp nodelet pluginlib std_msgs geometry_msgs visualization_msgs diagnostic_updater
+  message_filters std_srvs tf2 tf2_ros tf2_eigen roslib message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common kdtree)
 find_package(nlohmann_json 3 REQUIRED)
@@ -34,13 +35,14 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ogr3mot_core ogr3mot_torch
-  CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs message_runtime
+  CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs visualization_msgs message_runtime
   DEPENDS EIGEN3 PCL)
 
 # ---- ROS-free core ---------------------------------------------------------------------------
 add_library(ogr3mot_core
   src/assignment_search.cpp
   src/box.cpp
+  src/classifier_factory.cpp
   src/detection_validator.cpp
   src/duplicate_suppressor.cpp
   src/frame_window.cpp
@@ -84,20 +86,27 @@ endif()
 add_library(ogr3mot_nodelets
   nodelets/detection_filter.cpp
   nodelets/detection_filter_nodelet.cpp
-  nodelets/message_conversions.cpp)
+  nodelets/marker_nodelet.cpp
+  nodelets/message_conversions.cpp
+  nodelets/track_markers.cpp
+  nodelets/tracker_nodelet.cpp
+  nodelets/tracker_ros.cpp)
 target_include_directories(ogr3mot_nodelets PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(ogr3mot_nodelets ogr3mot_core ${catkin_LIBRARIES})
+target_link_libraries(ogr3mot_nodelets ogr3mot_core ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(ogr3mot_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 target_compile_options(ogr3mot_nodelets PRIVATE -Wall -Wextra)
 
+add_executable(ogr3mot_tracker_node nodelets/tracker_node.cpp)
+target_link_libraries(ogr3mot_tracker_node ogr3mot_nodelets)
+
 # ---- install ---------------------------------------------------------------------------------
-install(TARGETS ogr3mot_core ogr3mot_torch ogr3mot_nodelets ogr3mot_track
+install(TARGETS ogr3mot_core ogr3mot_torch ogr3mot_nodelets ogr3mot_track ogr3mot_tracker_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ogr3mot/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch config rviz models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ---- tests -----------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)

@@ -17,6 +17,14 @@
   <depend>pluginlib</depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>message_filters</depend>
+  <depend>std_srvs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
+  <depend>roslib</depend>
   <depend>eigen</depend>
   <depend>libpcl-all-dev</depend>
   <depend>nlohmann-json-dev</depend>

@@ -1,8 +1,9 @@
 #pragma once
 
+#include "messages.h"  // first: see messages.h
+
 #include <ros/ros.h>
 
-#include "ogr3mot/Detection3DArray.h"
 #include "ogr3mot/detection_validator.h"
 
 namespace ogr3mot::ros {

@@ -5,26 +5,61 @@
 namespace ogr3mot::ros {
 
 namespace {
-double yawOf(const geometry_msgs::Quaternion& q) {
-  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+double yawOf(const Eigen::Quaterniond& q) {
+  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
 }
 }  // namespace
 
-ConvertedDetection toCoreDetection(const ogr3mot::Detection3D& message) {
+ConvertedDetection toCoreDetection(const ogr3mot::Detection3D& message,
+                                   const Eigen::Isometry3d& fixed_from_sensor) {
   const std::optional<ObjectClass> object_class = classFromName(message.label);
   if (!object_class) return {std::nullopt, RejectReason::kUnknownClass};
+  const auto& p = message.pose.position;
+  const auto& o = message.pose.orientation;
+  const Eigen::Quaterniond sensor_rotation(fixed_from_sensor.linear());
   Detection detection;
-  detection.box.center = {message.pose.position.x, message.pose.position.y,
-                          message.pose.position.z};
+  detection.box.center = fixed_from_sensor * Eigen::Vector3d(p.x, p.y, p.z);
   detection.box.length = message.size.x;
   detection.box.width = message.size.y;
   detection.box.height = message.size.z;
-  detection.box.yaw = yawOf(message.pose.orientation);
+  // A NaN orientation gives a NaN yaw, which the validator rejects.
+  detection.box.yaw = yawOf(sensor_rotation * Eigen::Quaterniond(o.w, o.x, o.y, o.z));
   detection.has_velocity = message.has_velocity;
-  detection.velocity = {message.velocity.x, message.velocity.y};
+  const Eigen::Vector3d velocity =
+      fixed_from_sensor.linear() *
+      Eigen::Vector3d(message.velocity.x, message.velocity.y, message.velocity.z);
+  detection.velocity = velocity.head<2>();
   detection.object_class = *object_class;
   detection.score = message.score;
   return {detection, std::nullopt};
+}
+
+ogr3mot::Track3D toTrackMessage(const Track& track) {
+  ogr3mot::Track3D message;
+  message.id = track.id;
+  message.pose.position.x = track.box.center.x();
+  message.pose.position.y = track.box.center.y();
+  message.pose.position.z = track.box.center.z();
+  message.pose.orientation.w = std::cos(track.box.yaw / 2.0);
+  message.pose.orientation.z = std::sin(track.box.yaw / 2.0);
+  message.size.x = track.box.length;
+  message.size.y = track.box.width;
+  message.size.z = track.box.height;
+  message.velocity.x = track.velocity.x();
+  message.velocity.y = track.velocity.y();
+  message.velocity.z = track.velocity.z();
+  message.label = std::string(className(track.object_class));
+  message.tracking_score = static_cast<float>(track.tracking_score);
+  message.age = track.age;
+  message.hits = track.hits;
+  message.time_since_update = track.time_since_update;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      message.position_covariance[3 * r + c] = track.position_covariance(r, c);
+      message.velocity_covariance[3 * r + c] = track.velocity_covariance(r, c);
+    }
+  }
+  return message;
 }
 
 }  // namespace ogr3mot::ros

@@ -10,8 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "ogr3mot/heuristic_classifier.h"
-#include "ogr3mot/oracle_classifier.h"
+#include "ogr3mot/classifier_factory.h"
 #include "ogr3mot/pipeline_config.h"
 #include "ogr3mot/sequence_io.h"
 #include "ogr3mot/tracker.h"
@@ -106,15 +105,6 @@ std::vector<std::string> sequenceFiles(const std::vector<std::string>& inputs) {
     }
   }
   return files;
-}
-
-std::unique_ptr<Classifier> makeClassifier(const PipelineConfig& config) {
-  if (config.classifier == "heuristic") {
-    return std::make_unique<HeuristicClassifier>(config.tracker.graph, config.heuristic);
-  }
-  if (config.classifier == "oracle") return std::make_unique<OracleClassifier>();
-  throw ConfigError("classifier '" + config.classifier +
-                    "' is not available in ogr3mot_track (expected heuristic or oracle)");
 }
 
 struct SceneResult {

@@ -36,3 +36,7 @@ add_dependencies(test_torch_model ogr3mot_test_fixtures)
 add_rostest_gtest(test_detection_filter_ros ros/detection_filter.test ros/test_detection_filter.cpp)
 target_link_libraries(test_detection_filter_ros ${catkin_LIBRARIES})
 add_dependencies(test_detection_filter_ros ${PROJECT_NAME}_generate_messages_cpp ogr3mot_nodelets)
+
+add_rostest_gtest(test_tracker_pipeline_ros ros/tracker_pipeline.test ros/test_tracker_pipeline.cpp)
+target_link_libraries(test_tracker_pipeline_ros ${catkin_LIBRARIES})
+add_dependencies(test_tracker_pipeline_ros ${PROJECT_NAME}_generate_messages_cpp ogr3mot_nodelets)

@@ -1,0 +1,34 @@
+<launch>
+  <!-- The tracking pipeline in one nodelet manager: tracker + RViz markers (zero-copy between
+       them). Detections in, tracks and markers out. -->
+  <arg name="manager" default="ogr3mot_manager"/>
+  <arg name="start_manager" default="true" doc="false: load into an existing manager"/>
+  <arg name="detections" default="detections" doc="input ogr3mot/Detection3DArray topic"/>
+  <arg name="tracks" default="tracks" doc="output ogr3mot/Track3DArray topic"/>
+  <arg name="fixed_frame" default="odom" doc="tracking frame (detections are moved into it with tf2)"/>
+  <arg name="config" default="$(find ogr3mot)/config/tracker.yaml" doc="pipeline YAML (docs/parameters.md)"/>
+  <arg name="classifier" default="heuristic" doc="heuristic | nmp"/>
+  <arg name="model" default="" doc="TorchScript model for the nmp classifier"/>
+  <arg name="device" default="cuda" doc="cuda | cpu (cuda falls back to cpu without a GPU)"/>
+  <arg name="markers" default="true"/>
+
+  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
+        output="screen"/>
+
+  <node pkg="nodelet" type="nodelet" name="ogr3mot_tracker" output="screen"
+        args="load ogr3mot/TrackerNodelet $(arg manager)">
+    <remap from="detections" to="$(arg detections)"/>
+    <remap from="tracks" to="$(arg tracks)"/>
+    <param name="config_file" value="$(arg config)"/>
+    <param name="fixed_frame" value="$(arg fixed_frame)"/>
+    <param name="classifier" value="$(arg classifier)"/>
+    <param name="model_path" value="$(arg model)"/>
+    <param name="device" value="$(arg device)"/>
+  </node>
+
+  <node if="$(arg markers)" pkg="nodelet" type="nodelet" name="ogr3mot_markers" output="screen"
+        args="load ogr3mot/MarkerNodelet $(arg manager)">
+    <remap from="detections" to="$(arg detections)"/>
+    <remap from="tracks" to="$(arg tracks)"/>
+  </node>
+</launch>

@@ -1,0 +1,9 @@
+#pragma once
+
+// Every generated message header of this package, included first by every header of the ROS
+// layer. The generated code lives in namespace ogr3mot and names `ros::...` unqualified, which
+// would find ogr3mot::ros if that namespace were declared before the message headers are read.
+#include "ogr3mot/Detection3D.h"
+#include "ogr3mot/Detection3DArray.h"
+#include "ogr3mot/Track3D.h"
+#include "ogr3mot/Track3DArray.h"

@@ -1,0 +1,252 @@
+#include "tracker_ros.h"
+
+#include <ros/package.h>
+#include <tf2_eigen/tf2_eigen.h>
+
+#include <boost/make_shared.hpp>
+
+#include "message_conversions.h"
+#include "ogr3mot/classifier_factory.h"
+#include "ogr3mot/pipeline_config.h"
+
+namespace ogr3mot::ros {
+
+namespace {
+
+PipelineConfig readPipelineConfig(const ::ros::NodeHandle& pnh) {
+  std::string config_file;
+  pnh.param<std::string>("config_file", config_file,
+                         ::ros::package::getPath("ogr3mot") + "/config/tracker.yaml");
+  PipelineConfig config = loadPipelineConfig(config_file);
+  pnh.param("classifier", config.classifier, config.classifier);
+  pnh.param("model_path", config.model_path, config.model_path);
+  pnh.param("device", config.device, config.device);
+  if (config.classifier == "oracle") {
+    throw ConfigError("classifier 'oracle' needs ground-truth ids, which messages do not carry");
+  }
+  return config;
+}
+
+}  // namespace
+
+TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
+    : nh_(nh), pnh_(pnh), log_(::ros::this_node::getName()), tf_listener_(tf_buffer_, nh) {
+  pnh_.param<std::string>("fixed_frame", fixed_frame_, "odom");
+  pnh_.param("deadline", deadline_s_, deadline_s_);
+  int tf_queue_size = 5;
+  pnh_.param("tf_queue_size", tf_queue_size, tf_queue_size);
+  pnh_.param("tf_timeout", tf_timeout_s_, tf_timeout_s_);
+
+  const PipelineConfig config = readPipelineConfig(pnh_);
+  tracker_ = std::make_unique<Tracker>(config.tracker, makeClassifier(config), log_);
+  ROS_INFO("ogr3mot tracker: classifier %s, fixed frame '%s', T = %zu",
+           config.classifier.c_str(), fixed_frame_.c_str(), config.tracker.window_frames);
+
+  publisher_ = nh_.advertise<ogr3mot::Track3DArray>("tracks", 10);
+  reset_service_ = pnh_.advertiseService("reset", &TrackerRos::onReset, this);
+  diagnostics_.setHardwareID("ogr3mot_tracker");
+  diagnostics_.add("tracker", this, &TrackerRos::produceDiagnostics);
+  diagnostics_timer_ = nh_.createTimer(::ros::Duration(1.0), [this](const ::ros::TimerEvent&) {
+    diagnostics_.force_update();
+  });
+
+  subscriber_.subscribe(nh_, "detections", 10);
+  // Registered before the tf filter, so it sees every message before the filter can pass it.
+  subscriber_.registerCallback(&TrackerRos::onArrival, this);
+  expiry_timer_ = nh_.createWallTimer(::ros::WallDuration(0.05),
+                                      [this](const ::ros::WallTimerEvent&) { expireWaiting(); });
+  tf_filter_ = std::make_unique<tf2_ros::MessageFilter<ogr3mot::Detection3DArray>>(
+      subscriber_, tf_buffer_, fixed_frame_, static_cast<std::uint32_t>(tf_queue_size), nh_);
+  tf_filter_->registerCallback(&TrackerRos::onDetections, this);
+  tf_filter_->registerFailureCallback(
+      boost::bind(&TrackerRos::onTransformFailure, this, boost::placeholders::_1,
+                  boost::placeholders::_2));
+  worker_ = std::thread(&TrackerRos::workerLoop, this);
+}
+
+TrackerRos::~TrackerRos() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  if (worker_.joinable()) worker_.join();
+  tf_filter_.reset();
+  // The tracker owns the classifier (libtorch/CUDA objects for nmp): released here, while the
+  // nodelet is unloaded, never by a static destructor.
+  tracker_.reset();
+}
+
+void TrackerRos::countDrop(const std::string& reason) { ++drops_[reason]; }
+
+void TrackerRos::onArrival(const ogr3mot::Detection3DArray::ConstPtr& message) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  ++received_;
+  waiting_[message.get()] = ::ros::WallTime::now();
+}
+
+void TrackerRos::expireWaiting() {
+  const ::ros::WallTime now = ::ros::WallTime::now();
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (auto it = waiting_.begin(); it != waiting_.end();) {
+    if ((now - it->second).toSec() <= tf_timeout_s_) {
+      ++it;
+      continue;
+    }
+    countDrop("transform_timeout");
+    ROS_WARN_THROTTLE(5.0, "ogr3mot tracker: detections waited more than %.2f s for a transform "
+                      "to '%s'", tf_timeout_s_, fixed_frame_.c_str());
+    it = waiting_.erase(it);
+  }
+}
+
+void TrackerRos::onDetections(const ogr3mot::Detection3DArray::ConstPtr& message) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (waiting_.erase(message.get()) == 0) return;  // already dropped on timeout
+    if (pending_) countDrop("queue_full");  // the tracker fell behind: the newer message wins
+    pending_ = message;
+  }
+  wake_.notify_one();
+}
+
+void TrackerRos::onTransformFailure(const ogr3mot::Detection3DArray::ConstPtr& message,
+                                    tf2_ros::FilterFailureReason reason) {
+  const char* name = reason == tf2_ros::filter_failure_reasons::EmptyFrameID ? "empty_frame_id"
+                     : reason == tf2_ros::filter_failure_reasons::OutTheBack ? "transform_too_old"
+                                                                              : "no_transform";
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (waiting_.erase(message.get()) == 0) return;  // already dropped on timeout
+  countDrop(name);
+  ROS_WARN_THROTTLE(5.0, "ogr3mot tracker: dropped detections in frame '%s' at %.3f: %s",
+                    message->header.frame_id.c_str(), message->header.stamp.toSec(), name);
+}
+
+bool TrackerRos::onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    reset_requested_ = true;
+  }
+  wake_.notify_one();
+  response.success = true;
+  response.message = "tracks will be dropped before the next detections";
+  return true;
+}
+
+void TrackerRos::workerLoop() {
+  while (true) {
+    ogr3mot::Detection3DArray::ConstPtr message;
+    bool reset = false;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [this] { return stop_ || pending_ || reset_requested_; });
+      if (stop_) return;
+      std::swap(message, pending_);
+      std::swap(reset, reset_requested_);
+    }
+    if (reset) {
+      tracker_->reset();
+      ROS_WARN("ogr3mot tracker: reset by service call, all tracks dropped");
+    }
+    if (message) process(message);
+  }
+}
+
+void TrackerRos::process(const ogr3mot::Detection3DArray::ConstPtr& message) {
+  Eigen::Isometry3d fixed_from_sensor = Eigen::Isometry3d::Identity();
+  if (message->header.frame_id != fixed_frame_) {
+    try {
+      fixed_from_sensor = tf2::transformToEigen(tf_buffer_.lookupTransform(
+          fixed_frame_, message->header.frame_id, message->header.stamp));
+    } catch (const tf2::TransformException& error) {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      countDrop("transform_failed");
+      ROS_WARN_THROTTLE(5.0, "ogr3mot tracker: %s", error.what());
+      return;
+    }
+  }
+  Frame frame;
+  frame.timestamp = message->header.stamp.toSec();
+  frame.ego_pose = fixed_from_sensor;  // the sensor's position stands in for the ego's
+  frame.detections.reserve(message->detections.size());
+  RejectionCounter labels;
+  for (const ogr3mot::Detection3D& input : message->detections) {
+    const ConvertedDetection converted = toCoreDetection(input, fixed_from_sensor);
+    if (converted.detection) {
+      frame.detections.push_back(*converted.detection);
+    } else {
+      labels.add(*converted.rejection);
+    }
+  }
+
+  const FrameOutcome outcome = tracker_->step(frame);
+  boost::shared_ptr<ogr3mot::Track3DArray> output;
+  if (outcome != FrameOutcome::kRejectedOutOfOrder) {
+    output = boost::make_shared<ogr3mot::Track3DArray>();
+    output->header.stamp = message->header.stamp;
+    output->header.frame_id = fixed_frame_;
+    output->tracks.reserve(tracker_->tracks().size());
+    for (const Track& track : tracker_->tracks()) output->tracks.push_back(toTrackMessage(track));
+  }
+  if (output) publisher_.publish(boost::shared_ptr<const ogr3mot::Track3DArray>(output));
+
+  const double latency = (::ros::Time::now() - message->header.stamp).toSec();
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (std::size_t r = 0; r < kNumRejectReasons; ++r) {
+    const auto reason = static_cast<RejectReason>(r);
+    rejected_labels_.add(reason, labels.count(reason));
+  }
+  tracker_counters_ = tracker_->counters();
+  stage_times_ = tracker_->stageTimes();
+  active_tracks_ = tracker_->updater().tracks().size();
+  if (!output) {
+    countDrop("out_of_order");
+    return;
+  }
+  ++published_;
+  last_latency_s_ = latency;
+  max_latency_s_ = std::max(max_latency_s_, latency);
+  if (latency > deadline_s_) ++deadline_misses_;
+}
+
+void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const ::ros::WallTime now = ::ros::WallTime::now();
+  const double elapsed = (now - last_report_).toSec();
+  const double input_rate = elapsed > 0 ? (received_ - received_at_last_report_) / elapsed : 0.0;
+  received_at_last_report_ = received_;
+  last_report_ = now;
+
+  std::uint64_t dropped = 0;
+  for (const auto& [reason, count] : drops_) dropped += count;
+  if (last_latency_s_ > deadline_s_) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "end-to-end latency over the deadline");
+  } else if (dropped > 0) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "input messages dropped");
+  } else {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "tracking");
+  }
+  const double frames = std::max<double>(1.0, static_cast<double>(stage_times_.frames));
+  status.add("active tracks", active_tracks_);
+  status.add("input rate (Hz)", input_rate);
+  status.add("messages received", received_);
+  status.add("messages published", published_);
+  status.add("messages dropped", dropped);
+  for (const auto& [reason, count] : drops_) status.add("dropped: " + reason, count);
+  status.add("graph build (ms, mean)", 1000.0 * stage_times_.graph_build / frames);
+  status.add("classify (ms, mean)", 1000.0 * stage_times_.classify / frames);
+  status.add("update (ms, mean)", 1000.0 * stage_times_.update / frames);
+  status.add("end-to-end latency (s, last)", last_latency_s_);
+  status.add("end-to-end latency (s, max)", max_latency_s_);
+  status.add("deadline (s)", deadline_s_);
+  status.add("deadline misses", deadline_misses_);
+  status.add("tracker resets (time jumped back)", tracker_counters_.resets);
+  for (std::size_t r = 0; r < kNumRejectReasons; ++r) {
+    const auto reason = static_cast<RejectReason>(r);
+    const std::uint64_t count =
+        tracker_counters_.detections.count(reason) + rejected_labels_.count(reason);
+    status.add("rejected detections: " + std::string(rejectReasonName(reason)), count);
+  }
+}
+
+}  // namespace ogr3mot::ros

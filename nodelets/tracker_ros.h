@@ -1,0 +1,100 @@
+#pragma once
+
+#include "messages.h"  // first: see messages.h
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <message_filters/subscriber.h>
+#include <ros/ros.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/message_filter.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <condition_variable>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "ogr3mot/tracker.h"
+#include "ros_log_sink.h"
+
+namespace ogr3mot::ros {
+
+// The online tracker on ROS: detections (any frame) -> tf2 into the fixed frame -> core Tracker
+// -> tracks, published as shared pointers to const messages (zero-copy inside a manager).
+//   sub: detections (ogr3mot/Detection3DArray)      pub: tracks (ogr3mot/Track3DArray)
+//   srv: ~reset (std_srvs/Trigger)                   diagnostics through diagnostic_updater
+//   ~config_file   pipeline YAML (default: <package>/config/tracker.yaml; docs/parameters.md)
+//   ~classifier, ~model_path, ~device   override the YAML's keys of the same name
+//   ~fixed_frame (odom)    tracking frame; detections already in it pass unchanged
+//   ~tf_timeout (0.2 s)    how long (wall time) detections may wait for their transform
+//   ~tf_queue_size (5)     detections waiting for their transform; the oldest is dropped beyond
+//   ~deadline (0.1 s)      end-to-end latency budget reported by the diagnostics
+// Every input message yields one output message or one counted drop reason. Work runs on its own
+// thread behind a queue of one: when tracking is slower than the input, the waiting message is
+// replaced by the newer one and counted as dropped.
+class TrackerRos {
+ public:
+  TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh);
+  ~TrackerRos();
+  TrackerRos(const TrackerRos&) = delete;
+  TrackerRos& operator=(const TrackerRos&) = delete;
+
+ private:
+  void onArrival(const ogr3mot::Detection3DArray::ConstPtr& message);
+  void onDetections(const ogr3mot::Detection3DArray::ConstPtr& message);
+  void expireWaiting();
+  void onTransformFailure(const ogr3mot::Detection3DArray::ConstPtr& message,
+                          tf2_ros::FilterFailureReason reason);
+  void workerLoop();
+  void process(const ogr3mot::Detection3DArray::ConstPtr& message);
+  bool onReset(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
+  void produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& status);
+  void countDrop(const std::string& reason);
+
+  ::ros::NodeHandle nh_;
+  ::ros::NodeHandle pnh_;
+  std::string fixed_frame_;
+  double deadline_s_ = 0.1;
+  RosLogSink log_;
+  std::unique_ptr<Tracker> tracker_;
+
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  message_filters::Subscriber<ogr3mot::Detection3DArray> subscriber_;
+  std::unique_ptr<tf2_ros::MessageFilter<ogr3mot::Detection3DArray>> tf_filter_;
+  ::ros::Publisher publisher_;
+  ::ros::ServiceServer reset_service_;
+  diagnostic_updater::Updater diagnostics_;
+  ::ros::Timer diagnostics_timer_;
+  ::ros::WallTimer expiry_timer_;
+  double tf_timeout_s_ = 0.2;
+
+  // Guarded by mutex_: the queue of one, the reset request and all statistics.
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  ogr3mot::Detection3DArray::ConstPtr pending_;
+  // Messages waiting in the tf filter, by address, with their arrival time: a message not passed
+  // or failed within tf_timeout is dropped here and ignored if the filter releases it later.
+  std::map<const void*, ::ros::WallTime> waiting_;
+  bool stop_ = false;
+  bool reset_requested_ = false;
+  std::uint64_t received_ = 0;
+  std::uint64_t published_ = 0;
+  std::map<std::string, std::uint64_t> drops_;
+  RejectionCounter rejected_labels_;
+  TrackerCounters tracker_counters_;
+  StageTimes stage_times_;
+  std::size_t active_tracks_ = 0;
+  double last_latency_s_ = 0.0;
+  double max_latency_s_ = 0.0;
+  std::uint64_t deadline_misses_ = 0;
+  std::uint64_t received_at_last_report_ = 0;
+  ::ros::WallTime last_report_ = ::ros::WallTime::now();
+
+  std::thread worker_;  // last: starts after everything it uses exists
+};
+
+}  // namespace ogr3mot::ros

@@ -1,0 +1,228 @@
+// The tracker pipeline through real nodelets: detections in a moving sensor frame -> tracks in
+// the fixed frame, markers with deletion, the time-jump reset, diagnostics, malformed input, one
+// output per input, and zero-copy delivery inside one process.
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <gtest/gtest.h>
+#include <nodelet/loader.h>
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <boost/make_shared.hpp>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <mutex>
+#include <vector>
+
+#include "ogr3mot/Detection3DArray.h"
+#include "ogr3mot/Track3DArray.h"
+
+namespace {
+
+bool waitFor(const std::function<bool()>& condition, double timeout_s) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+  while (ros::ok() && ros::WallTime::now() < deadline) {
+    if (condition()) return true;
+    ros::WallDuration(0.01).sleep();
+  }
+  return condition();
+}
+
+template <typename M>
+class Inbox {
+ public:
+  void onMessage(const typename M::ConstPtr& message) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    messages_.push_back(message);
+  }
+  std::vector<typename M::ConstPtr> all() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return messages_;
+  }
+  std::size_t size() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return messages_.size();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<typename M::ConstPtr> messages_;
+};
+
+ogr3mot::Detection3D car(double x, double y, double score = 0.9) {
+  ogr3mot::Detection3D d;
+  d.pose.position.x = x;
+  d.pose.position.y = y;
+  d.pose.position.z = 0.8;
+  d.pose.orientation.w = 1.0;
+  d.size.x = 4.5;
+  d.size.y = 1.9;
+  d.size.z = 1.6;
+  d.label = "car";
+  d.score = static_cast<float>(score);
+  return d;
+}
+
+class Pipeline : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    detections_ = nh_.advertise<ogr3mot::Detection3DArray>("/detections", 20);
+    tracks_sub_ = nh_.subscribe("/tracks", 50, &Inbox<ogr3mot::Track3DArray>::onMessage, &tracks_);
+    markers_sub_ = nh_.subscribe("/track_markers", 50,
+                                 &Inbox<visualization_msgs::MarkerArray>::onMessage, &markers_);
+    diagnostics_sub_ = nh_.subscribe("/diagnostics", 50,
+                                     &Inbox<diagnostic_msgs::DiagnosticArray>::onMessage,
+                                     &diagnostics_);
+    ASSERT_TRUE(waitFor([&] { return detections_.getNumSubscribers() > 0 &&
+                                     tracks_sub_.getNumPublishers() > 0 &&
+                                     markers_sub_.getNumPublishers() > 0; }, 30.0));
+  }
+
+  // One frame: the sensor sits at x = sensor_x of odom; detections are given in its frame.
+  void publish(double t, const std::string& frame, double sensor_x,
+               std::vector<ogr3mot::Detection3D> detections) {
+    const ros::Time stamp = start_ + ros::Duration(t);
+    geometry_msgs::TransformStamped transform;
+    transform.header.stamp = stamp;
+    transform.header.frame_id = "odom";
+    transform.child_frame_id = "lidar";
+    transform.transform.translation.x = sensor_x;
+    transform.transform.rotation.w = 1.0;
+    broadcaster_.sendTransform(transform);
+    auto message = boost::make_shared<ogr3mot::Detection3DArray>();
+    message->header.stamp = stamp;
+    message->header.frame_id = frame;
+    message->detections = std::move(detections);
+    detections_.publish(message);
+    ros::WallDuration(0.05).sleep();
+  }
+
+  std::string diagnosticValue(const std::string& key) {
+    const auto received = diagnostics_.all();
+    for (auto it = received.rbegin(); it != received.rend(); ++it) {
+      for (const auto& status : (*it)->status) {
+        if (status.name.find("tracker") == std::string::npos) continue;
+        for (const auto& entry : status.values) {
+          if (entry.key == key) return entry.value;
+        }
+      }
+    }
+    return "";
+  }
+
+  ros::NodeHandle nh_;
+  ros::Publisher detections_;
+  ros::Subscriber tracks_sub_, markers_sub_, diagnostics_sub_;
+  Inbox<ogr3mot::Track3DArray> tracks_;
+  Inbox<visualization_msgs::MarkerArray> markers_;
+  Inbox<diagnostic_msgs::DiagnosticArray> diagnostics_;
+  tf2_ros::TransformBroadcaster broadcaster_;
+  ros::Time start_ = ros::Time::now();
+};
+
+TEST_F(Pipeline, EndToEnd) {
+  // 1. A parked car at x = 12 of odom seen from a sensor driving at 4 m/s: tracks come out in
+  //    odom at the car's place; every input message gives one output message.
+  for (int k = 0; k < 6; ++k) {
+    const double t = 0.5 * k;
+    const double sensor_x = 4.0 * t;
+    publish(t, "lidar", sensor_x, {car(12.0 - sensor_x, 1.0)});
+  }
+  ASSERT_TRUE(waitFor([&] { return tracks_.size() >= 6; }, 10.0));
+  EXPECT_EQ(tracks_.size(), 6u);
+  const auto last = tracks_.all().back();
+  EXPECT_EQ(last->header.frame_id, "odom");
+  EXPECT_EQ(last->header.stamp, start_ + ros::Duration(2.5));
+  ASSERT_EQ(last->tracks.size(), 1u);
+  EXPECT_NEAR(last->tracks[0].pose.position.x, 12.0, 0.3);
+  EXPECT_NEAR(last->tracks[0].pose.position.y, 1.0, 0.3);
+  EXPECT_EQ(last->tracks[0].label, "car");
+  const std::uint32_t track_id = last->tracks[0].id;
+  ASSERT_TRUE(waitFor([&] { return !markers_.all().empty(); }, 5.0));
+
+  // 2. Malformed input: a NaN box, an unknown label, an empty array and a frame tf has never
+  //    heard of neither crash nor stall the nodelet; the valid messages still get answers.
+  std::vector<ogr3mot::Detection3D> bad = {car(std::numeric_limits<double>::quiet_NaN(), 0.0),
+                                           car(12.0 - 12.0, 1.0)};
+  bad[1].label = "spaceship";
+  publish(3.0, "lidar", 12.0, bad);
+  publish(3.5, "nowhere", 14.0, {car(1.0, 1.0)});
+  publish(4.0, "odom", 16.0, {});
+  ASSERT_TRUE(waitFor([&] { return tracks_.size() >= 8; }, 10.0));
+
+  // 3. The car stays unseen: its track ends (1.5 s) and its markers are deleted.
+  for (double t = 4.5; t <= 6.0; t += 0.5) publish(t, "odom", 4.0 * t, {});
+  ASSERT_TRUE(waitFor([&] { return tracks_.size() >= 12; }, 10.0));
+  EXPECT_TRUE(tracks_.all().back()->tracks.empty());
+  const auto deleted = [&] {
+    for (const auto& array : markers_.all()) {
+      for (const auto& marker : array->markers) {
+        if (marker.action == visualization_msgs::Marker::DELETE && marker.ns == "boxes" &&
+            marker.id == static_cast<int>(track_id)) {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  EXPECT_TRUE(waitFor(deleted, 5.0));
+
+  // 4. Time jumps back by 5 s (a bag loop): the tracker resets and keeps answering.
+  publish(6.5, "odom", 0.0, {car(30.0, 0.0)});
+  publish(7.0, "odom", 0.0, {car(30.5, 0.0)});
+  publish(1.5, "odom", 0.0, {car(30.0, 0.0)});
+  publish(2.0, "odom", 0.0, {car(30.5, 0.0)});
+  ASSERT_TRUE(waitFor([&] { return tracks_.size() >= 16; }, 10.0));
+
+  // 5. Diagnostics: counted drops and rejections, the reset, per-stage latency; and the
+  //    books balance: 17 messages in, 16 answered + 1 dropped with a reason (the 'nowhere'
+  //    message, after waiting ~tf_timeout for a transform that never came).
+  ASSERT_TRUE(waitFor([&] { return diagnosticValue("dropped: transform_timeout") == "1"; }, 10.0));
+  ASSERT_TRUE(waitFor([&] { return diagnosticValue("tracker resets (time jumped back)") == "1"; },
+                      5.0));
+  EXPECT_EQ(diagnosticValue("rejected detections: non_finite"), "1");
+  EXPECT_EQ(diagnosticValue("rejected detections: unknown_class"), "1");
+  EXPECT_FALSE(diagnosticValue("graph build (ms, mean)").empty());
+  EXPECT_FALSE(diagnosticValue("input rate (Hz)").empty());
+  const std::size_t answered = tracks_.size();
+  EXPECT_EQ(answered + 1, 17u);
+  EXPECT_EQ(diagnosticValue("messages received"), "17");
+  EXPECT_EQ(diagnosticValue("messages published"), std::to_string(answered));
+}
+
+// Inside one process, two consumers of the tracker's output get the very object it published.
+TEST(PipelineInProcess, TracksReachEveryConsumerWithoutACopy) {
+  nodelet::Loader loader(false);
+  nodelet::M_string remappings{{"detections", "/zc_detections"}, {"tracks", "/zc_tracks"}};
+  ros::NodeHandle("~zero_copy_tracker").setParam("fixed_frame", "odom");
+  ASSERT_TRUE(loader.load("/zero_copy_tracker", "ogr3mot/TrackerNodelet", remappings, {}));
+  ros::NodeHandle nh;
+  Inbox<ogr3mot::Track3DArray> first, second;
+  ros::Subscriber a = nh.subscribe("/zc_tracks", 10, &Inbox<ogr3mot::Track3DArray>::onMessage, &first);
+  ros::Subscriber b = nh.subscribe("/zc_tracks", 10, &Inbox<ogr3mot::Track3DArray>::onMessage, &second);
+  ros::Publisher pub = nh.advertise<ogr3mot::Detection3DArray>("/zc_detections", 10);
+  ASSERT_TRUE(waitFor([&] { return pub.getNumSubscribers() > 0 && a.getNumPublishers() > 0; }, 20.0));
+  auto message = boost::make_shared<ogr3mot::Detection3DArray>();
+  message->header.stamp = ros::Time::now();
+  message->header.frame_id = "odom";
+  message->detections.push_back(car(5.0, 0.0));
+  pub.publish(message);
+  ASSERT_TRUE(waitFor([&] { return first.size() == 1 && second.size() == 1; }, 10.0));
+  EXPECT_EQ(first.all()[0].get(), second.all()[0].get()) << "the tracks were copied";
+  EXPECT_TRUE(loader.unload("/zero_copy_tracker"));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_tracker_pipeline");
+  ros::AsyncSpinner spinner(4);
+  spinner.start();
+  const int result = RUN_ALL_TESTS();
+  spinner.stop();
+  ros::shutdown();
+  return result;
+}
