@@ -188,8 +188,10 @@ TEST_F(Pipeline, EndToEnd) {
   EXPECT_FALSE(diagnosticValue("input rate (Hz)").empty());
   const std::size_t answered = tracks_.size();
   EXPECT_EQ(answered + 1, 17u);
-  EXPECT_EQ(diagnosticValue("messages received"), "17");
-  EXPECT_EQ(diagnosticValue("messages published"), std::to_string(answered));
+  // Diagnostics come once a second: wait for a report that has seen every message.
+  EXPECT_TRUE(waitFor([&] { return diagnosticValue("messages received") == "17" &&
+                                   diagnosticValue("messages published") == "16"; }, 5.0));
+  EXPECT_EQ(diagnosticValue("messages dropped"), "1");
 }
 
 // Inside one process, two consumers of the tracker's output get the very object it published.

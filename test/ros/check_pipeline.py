@@ -1,0 +1,40 @@
+#!/usr/bin/python3
+"""Publishes a few frames of detections of one car in the fixed frame and waits for the tracker's
+answer: exit status 0 when a track of the car comes back. Needs a running master and pipeline
+(launch/tracker.launch); used to check an installed package."""
+import sys
+import time
+
+import rospy
+from ogr3mot.msg import Detection3D, Detection3DArray, Track3DArray
+
+
+def main() -> int:
+    rospy.init_node("check_pipeline", anonymous=True)
+    answers = []
+    rospy.Subscriber("tracks", Track3DArray, answers.append)
+    publisher = rospy.Publisher("detections", Detection3DArray, queue_size=10)
+    deadline = time.time() + 30.0
+    while publisher.get_num_connections() == 0 and time.time() < deadline:
+        time.sleep(0.1)
+    start = rospy.Time.now()
+    for k in range(4):
+        message = Detection3DArray()
+        message.header.stamp = start + rospy.Duration(0.5 * k)
+        message.header.frame_id = "odom"
+        detection = Detection3D(label="car", score=0.9)
+        detection.pose.position.x = 10.0 + k
+        detection.pose.orientation.w = 1.0
+        detection.size.x, detection.size.y, detection.size.z = 4.5, 1.9, 1.6
+        message.detections.append(detection)
+        publisher.publish(message)
+        time.sleep(0.2)
+    while len(answers) < 4 and time.time() < deadline:
+        time.sleep(0.1)
+    tracked = [t for answer in answers for t in answer.tracks if t.label == "car"]
+    print(f"{len(answers)} answers, {len(tracked)} car tracks")
+    return 0 if len(answers) == 4 and tracked else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
