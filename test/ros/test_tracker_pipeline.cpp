@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <nodelet/loader.h>
 #include <ros/ros.h>
+#include <std_srvs/Trigger.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -175,9 +176,18 @@ TEST_F(Pipeline, EndToEnd) {
   publish(1.5, "odom", 0.0, {car(30.0, 0.0)});
   publish(2.0, "odom", 0.0, {car(30.5, 0.0)});
   ASSERT_TRUE(waitFor([&] { return tracks_.size() >= 16; }, 10.0));
+  EXPECT_EQ(tracks_.all().back()->tracks.size(), 1u);  // re-initialised on the new timeline
+
+  // The reset service drops the tracks: the next answer has none, although the car is seen.
+  std_srvs::Trigger reset;
+  ASSERT_TRUE(ros::service::call("/ogr3mot_tracker/reset", reset));
+  EXPECT_TRUE(reset.response.success);
+  publish(2.5, "odom", 0.0, {car(31.0, 0.0)});
+  ASSERT_TRUE(waitFor([&] { return tracks_.size() >= 17; }, 10.0));
+  EXPECT_TRUE(tracks_.all().back()->tracks.empty());
 
   // 5. Diagnostics: counted drops and rejections, the reset, per-stage latency; and the
-  //    books balance: 17 messages in, 16 answered + 1 dropped with a reason (the 'nowhere'
+  //    books balance: 18 messages in, 17 answered + 1 dropped with a reason (the 'nowhere'
   //    message, after waiting ~tf_timeout for a transform that never came).
   ASSERT_TRUE(waitFor([&] { return diagnosticValue("dropped: transform_timeout") == "1"; }, 10.0));
   ASSERT_TRUE(waitFor([&] { return diagnosticValue("tracker resets (time jumped back)") == "1"; },
@@ -187,10 +197,10 @@ TEST_F(Pipeline, EndToEnd) {
   EXPECT_FALSE(diagnosticValue("graph build (ms, mean)").empty());
   EXPECT_FALSE(diagnosticValue("input rate (Hz)").empty());
   const std::size_t answered = tracks_.size();
-  EXPECT_EQ(answered + 1, 17u);
+  EXPECT_EQ(answered + 1, 18u);
   // Diagnostics come once a second: wait for a report that has seen every message.
-  EXPECT_TRUE(waitFor([&] { return diagnosticValue("messages received") == "17" &&
-                                   diagnosticValue("messages published") == "16"; }, 5.0));
+  EXPECT_TRUE(waitFor([&] { return diagnosticValue("messages received") == "18" &&
+                                   diagnosticValue("messages published") == "17"; }, 5.0));
   EXPECT_EQ(diagnosticValue("messages dropped"), "1");
 }
 
