@@ -58,6 +58,7 @@ add_library(ogr3mot_core
   src/track_updater.cpp
   src/tracker.cpp
   src/tracking_graph.cpp
+  src/training_graphs.cpp
   src/tracking_results_writer.cpp)
 target_include_directories(ogr3mot_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -66,13 +67,11 @@ target_link_libraries(ogr3mot_core PUBLIC ${PCL_LIBRARIES} nlohmann_json::nlohma
   PRIVATE yaml-cpp)
 target_compile_options(ogr3mot_core PRIVATE -Wall -Wextra)
 
-# ---- offline CLI ----------------------------------------------------------------------------
-add_executable(ogr3mot_track src/ogr3mot_track_main.cpp)
-target_link_libraries(ogr3mot_track ogr3mot_core Threads::Threads)
-target_compile_options(ogr3mot_track PRIVATE -Wall -Wextra)
-
 # ---- libtorch boundary (the only code that sees torch) ----------------------------------------
-add_library(ogr3mot_torch src/torch_model.cpp)
+add_library(ogr3mot_torch
+  src/nmp_classifier.cpp
+  src/pipeline_classifier.cpp
+  src/torch_model.cpp)
 target_link_libraries(ogr3mot_torch PUBLIC ogr3mot_core ${TORCH_LIBRARIES})
 target_compile_options(ogr3mot_torch PRIVATE -Wall -Wextra)
 if(OGR3MOT_WITH_CUDA)
@@ -81,6 +80,20 @@ if(OGR3MOT_WITH_CUDA)
   # torch::cuda::is_available() is false at run time.
   target_link_options(ogr3mot_torch PUBLIC "LINKER:--no-as-needed")
 endif()
+
+# ---- Python bindings (training uses the deployment graph builder) ----------------------------
+find_package(Python3 COMPONENTS Interpreter Development REQUIRED)
+find_package(pybind11 CONFIG REQUIRED)
+pybind11_add_module(ogr3mot_py src/python_bindings.cpp)
+target_link_libraries(ogr3mot_py PRIVATE ogr3mot_torch)
+set_target_properties(ogr3mot_py PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION})
+install(TARGETS ogr3mot_py LIBRARY DESTINATION ${CATKIN_GLOBAL_PYTHON_DESTINATION})
+
+# ---- offline CLI ----------------------------------------------------------------------------
+add_executable(ogr3mot_track src/ogr3mot_track_main.cpp)
+target_link_libraries(ogr3mot_track ogr3mot_torch Threads::Threads)
+target_compile_options(ogr3mot_track PRIVATE -Wall -Wextra)
 
 # ---- ROS layer ------------------------------------------------------------------------------
 add_library(ogr3mot_nodelets
@@ -92,7 +105,7 @@ add_library(ogr3mot_nodelets
   nodelets/tracker_nodelet.cpp
   nodelets/tracker_ros.cpp)
 target_include_directories(ogr3mot_nodelets PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(ogr3mot_nodelets ogr3mot_core ${catkin_LIBRARIES} Threads::Threads)
+target_link_libraries(ogr3mot_nodelets ogr3mot_torch ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(ogr3mot_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 target_compile_options(ogr3mot_nodelets PRIVATE -Wall -Wextra)
 

@@ -6,7 +6,7 @@
 #include <boost/make_shared.hpp>
 
 #include "message_conversions.h"
-#include "ogr3mot/classifier_factory.h"
+#include "ogr3mot/pipeline_classifier.h"
 #include "ogr3mot/pipeline_config.h"
 
 namespace ogr3mot::ros {
@@ -38,7 +38,7 @@ TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   pnh_.param("tf_timeout", tf_timeout_s_, tf_timeout_s_);
 
   const PipelineConfig config = readPipelineConfig(pnh_);
-  tracker_ = std::make_unique<Tracker>(config.tracker, makeClassifier(config), log_);
+  tracker_ = std::make_unique<Tracker>(config.tracker, makePipelineClassifier(config, log_), log_);
   ROS_INFO("ogr3mot tracker: classifier %s, fixed frame '%s', T = %zu",
            config.classifier.c_str(), fixed_frame_.c_str(), config.tracker.window_frames);
 

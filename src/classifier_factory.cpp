@@ -11,8 +11,7 @@ std::unique_ptr<Classifier> makeClassifier(const PipelineConfig& config) {
   }
   if (config.classifier == "oracle") return std::make_unique<OracleClassifier>();
   throw ConfigError("classifier '" + config.classifier +
-                    "' is not available (expected 'heuristic' or 'oracle'; the learned 'nmp' "
-                    "classifier is not part of this build yet)");
+                    "' is not one of heuristic, oracle (nmp: see makePipelineClassifier)");
 }
 
 }  // namespace ogr3mot

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "ogr3mot/classifier_factory.h"
+#include "ogr3mot/pipeline_classifier.h"
 #include "ogr3mot/pipeline_config.h"
 #include "ogr3mot/sequence_io.h"
 #include "ogr3mot/tracker.h"
@@ -28,8 +28,10 @@ writes one nuScenes tracking results JSON with every sample of every scene.
 
   --config FILE       pipeline YAML (config/tracker.yaml documents every key)
   --output FILE       nuScenes tracking results JSON to write
-  --classifier NAME   heuristic | oracle (overrides the config's 'classifier'; oracle reads the
-                      ground-truth ids in the sequence files)
+  --classifier NAME   heuristic | oracle | nmp (overrides the config's 'classifier'; oracle reads
+                      the ground-truth ids in the sequence files)
+  --model FILE        TorchScript model for nmp (overrides the config's 'model_path')
+  --device NAME       cuda | cpu for nmp (overrides the config's 'device')
   --jobs N            scenes tracked in parallel (default: number of cores)
   --timing FILE       also write the per-stage timing summary as JSON
   --quiet             no progress line
@@ -41,6 +43,8 @@ struct Options {
   std::string output;
   std::string classifier;
   std::string timing;
+  std::string model;
+  std::string device;
   unsigned jobs = std::max(1U, std::thread::hardware_concurrency());
   bool quiet = false;
   std::vector<std::string> inputs;
@@ -68,6 +72,10 @@ Options parseOptions(int argc, char** argv) {
       options.output = value();
     } else if (arg == "--classifier") {
       options.classifier = value();
+    } else if (arg == "--model") {
+      options.model = value();
+    } else if (arg == "--device") {
+      options.device = value();
     } else if (arg == "--timing") {
       options.timing = value();
     } else if (arg == "--jobs") {
@@ -121,9 +129,9 @@ SceneResult trackScene(const std::string& file, const PipelineConfig& config, Lo
   try {
     const Sequence sequence = readSequence(file);
     result.scene = sequence.scene;
-    TrackerConfig tracker_config = config.tracker;
-    if (!sequence.detector_has_velocity) tracker_config.graph.use_velocity = false;
-    Tracker tracker(tracker_config, makeClassifier(config), log);
+    PipelineConfig scene_config = config;
+    if (!sequence.detector_has_velocity) scene_config.tracker.graph.use_velocity = false;
+    Tracker tracker(scene_config.tracker, makePipelineClassifier(scene_config, log), log);
     for (const SequenceFrame& frame : sequence.frames) {
       tracker.step(frame.frame);
       result.sample_tokens.push_back(frame.sample_token);
@@ -194,9 +202,11 @@ int main(int argc, char** argv) {
   try {
     PipelineConfig config = loadPipelineConfig(options.config);
     if (!options.classifier.empty()) config.classifier = options.classifier;
-    makeClassifier(config);  // fail on a bad classifier before any work
-    const std::vector<std::string> files = sequenceFiles(options.inputs);
+    if (!options.model.empty()) config.model_path = options.model;
+    if (!options.device.empty()) config.device = options.device;
     StderrLogSink log(LogLevel::kWarn);
+    makePipelineClassifier(config, log);  // fail on a bad classifier or model before any work
+    const std::vector<std::string> files = sequenceFiles(options.inputs);
 
     std::vector<SceneResult> results(files.size());
     std::atomic<std::size_t> next{0};

@@ -7,8 +7,8 @@
 
 namespace ogr3mot {
 
-// The classifier a pipeline config names: "heuristic" or "oracle". Throws ConfigError for any
-// other name ("nmp" needs the learned model, which this build does not provide yet).
+// The model-free classifiers a pipeline config can name: "heuristic" or "oracle". Throws
+// ConfigError for any other name; makePipelineClassifier() (ogr3mot_torch) adds "nmp".
 std::unique_ptr<Classifier> makeClassifier(const PipelineConfig& config);
 
 }  // namespace ogr3mot

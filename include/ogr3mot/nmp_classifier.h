@@ -1,0 +1,42 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "ogr3mot/classifier.h"
+#include "ogr3mot/graph_builder.h"
+#include "ogr3mot/log_sink.h"
+#include "ogr3mot/torch_model.h"
+
+namespace ogr3mot {
+
+// What a loaded model says about itself (attributes written by scripts/train.py).
+struct NmpModelInfo {
+  int feature_schema_version = 0;
+  int window_frames = 0;
+  int iterations = 0;
+  bool use_velocity = true;
+};
+
+// The learned classifier: the TorchScript NMP network of Sec. 3.2 on CUDA or the CPU. The
+// graph's arrays go to the model without conversion (from_blob), one forward per frame, one copy
+// of the three score vectors back. Loading refuses a model whose feature schema, window length,
+// velocity setting or class list differ from this build and config, with a message that says
+// which.
+class NmpClassifier : public Classifier {
+ public:
+  NmpClassifier(const std::string& model_path, ComputeDevice device, std::size_t window_frames,
+                bool use_velocity, LogSink& log);
+
+  using Classifier::classify;
+  void classify(const TrackingGraph& graph, GraphScores& scores) override;
+
+  const NmpModelInfo& info() const { return info_; }
+  const TorchModel& model() const { return *model_; }
+
+ private:
+  std::unique_ptr<TorchModel> model_;
+  NmpModelInfo info_;
+};
+
+}  // namespace ogr3mot

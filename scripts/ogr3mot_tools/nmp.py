@@ -1,0 +1,162 @@
+"""The neural message passing network of the paper (Sec. 3.2, Suppl. A.1), TorchScript-ready
+and within the ops of libtorch 1.13 (linear, relu, cat, index_add_).
+
+Inputs are the flat arrays of ogr3mot's TrackingGraph (include/ogr3mot/tracking_graph.h): the
+feature layout is defined once in C++, and the model carries the schema version, its input
+normalisation and the settings it was trained with, which the C++ loader checks.
+(No `from __future__ import annotations` here: TorchScript 1.13 needs real annotations.)"""
+
+from typing import List, Tuple
+
+import torch
+from torch import Tensor, nn
+
+FEATURE_SCHEMA_VERSION = 1
+DETECTION_DIM, TRACK_DIM, DETECTION_EDGE_DIM, TRACK_EDGE_DIM = 19, 15, 11, 3
+EMBEDDING = 128
+CLASSES = ["bicycle", "bus", "car", "motorcycle", "pedestrian", "trailer", "truck"]
+
+
+def mlp(sizes: List[int], last_relu: bool = True) -> nn.Sequential:
+    layers: List[nn.Module] = []
+    for k in range(len(sizes) - 1):
+        layers.append(nn.Linear(sizes[k], sizes[k + 1]))
+        if k < len(sizes) - 2 or last_relu:
+            layers.append(nn.ReLU())
+    return nn.Sequential(*layers)
+
+
+def scatter_sum(values: Tensor, index: Tensor, size: int) -> Tensor:
+    """Sum of rows per target (zeros where a target gets none), fp32."""
+    out = torch.zeros(size, values.size(1), dtype=values.dtype, device=values.device)
+    return out.index_add_(0, index, values)
+
+
+class Normaliser(nn.Module):
+    """(x - mean) / std with statistics stored as buffers, so they travel inside the model."""
+
+    def __init__(self, dim: int) -> None:
+        super().__init__()
+        self.register_buffer("mean", torch.zeros(dim))
+        self.register_buffer("std", torch.ones(dim))
+
+    def fit(self, x: Tensor) -> None:
+        if x.numel() == 0:
+            return
+        self.mean.copy_(x.mean(0))
+        self.std.copy_(x.std(0).clamp_min(1e-3) if x.size(0) > 1 else torch.ones_like(self.std))
+
+    def forward(self, x: Tensor) -> Tensor:
+        return (x - self.mean) / self.std
+
+
+class NmpNetwork(nn.Module):
+    """Encoders (hidden 64, 128) to 128-d embeddings; L iterations of edge updates N_DD, N_TD on
+    [h_i, h_j, h_e, h_e0] (hidden 256, 256, 128), time-aware detection-node messages N_past,
+    N_fut, N_track on [h_e, h_i, h_i0] summed per type and merged by one linear layer + ReLU,
+    track-node messages N_T on [h_TD, h_T, h_T0] summed and passed through one linear layer N'_T;
+    weights shared across iterations; classifier heads (hidden 128, 32, 8) on detection nodes,
+    detection edges and track edges."""
+
+    feature_schema_version: int
+    window_frames: int
+    iterations: int
+    use_velocity: bool
+    use_track_nodes: bool
+    classes: List[str]
+
+    def __init__(self, iterations: int = 4, window_frames: int = 3, use_velocity: bool = True,
+                 use_track_nodes: bool = True) -> None:
+        super().__init__()
+        self.feature_schema_version = FEATURE_SCHEMA_VERSION
+        self.window_frames = window_frames
+        self.iterations = iterations
+        self.use_velocity = use_velocity
+        self.use_track_nodes = use_track_nodes
+        self.classes = list(CLASSES)
+        e = EMBEDDING
+        self.norm_detection = Normaliser(DETECTION_DIM)
+        self.norm_track = Normaliser(TRACK_DIM)
+        self.norm_detection_edge = Normaliser(DETECTION_EDGE_DIM)
+        self.norm_track_edge = Normaliser(TRACK_EDGE_DIM)
+        self.encode_detection = mlp([DETECTION_DIM, 64, 128, e])
+        self.encode_track = mlp([TRACK_DIM, 64, 128, e])
+        self.encode_detection_edge = mlp([DETECTION_EDGE_DIM, 64, 128, e])
+        self.encode_track_edge = mlp([TRACK_EDGE_DIM, 64, 128, e])
+        self.update_detection_edge = mlp([4 * e, 256, 256, 128, e])
+        self.update_track_edge = mlp([4 * e, 256, 256, 128, e])
+        self.message_past = mlp([3 * e, 256, 256, 128, e])
+        self.message_future = mlp([3 * e, 256, 256, 128, e])
+        self.message_track = mlp([3 * e, 256, 256, 128, e])
+        self.update_detection = nn.Sequential(nn.Linear(3 * e, e), nn.ReLU())
+        self.message_to_track = mlp([3 * e, 256, 256, 128, e])
+        self.update_track = nn.Linear(e, e)
+        self.classify_detection = mlp([e, 128, 32, 8, 1], last_relu=False)
+        self.classify_detection_edge = mlp([e, 128, 32, 8, 1], last_relu=False)
+        self.classify_track_edge = mlp([e, 128, 32, 8, 1], last_relu=False)
+
+    def logits_per_iteration(self, detection: Tensor, track: Tensor, detection_edge: Tensor,
+                             track_edge: Tensor, edge_source: Tensor, edge_target: Tensor,
+                             track_edge_track: Tensor, track_edge_detection: Tensor
+                             ) -> List[Tuple[Tensor, Tensor, Tensor]]:
+        """Classifier logits after every iteration (iteration 0 when L = 0), for training."""
+        num_detections, num_tracks = detection.size(0), track.size(0)
+        h_d0 = self.encode_detection(self.norm_detection(detection))
+        h_t0 = self.encode_track(self.norm_track(track))
+        h_dd0 = self.encode_detection_edge(self.norm_detection_edge(detection_edge))
+        h_td0 = self.encode_track_edge(self.norm_track_edge(track_edge))
+        h_d, h_t, h_dd, h_td = h_d0, h_t0, h_dd0, h_td0
+        out: List[Tuple[Tensor, Tensor, Tensor]] = []
+        for _ in range(self.iterations):
+            h_dd = self.update_detection_edge(torch.cat([h_d[edge_source], h_d[edge_target], h_dd, h_dd0], 1))
+            h_td = self.update_track_edge(torch.cat([h_t[track_edge_track], h_d[track_edge_detection], h_td, h_td0], 1))
+            # Time-aware: the later end of an edge hears its past, the earlier end its future.
+            past = self.message_past(torch.cat([h_dd, h_d[edge_target], h_d0[edge_target]], 1))
+            future = self.message_future(torch.cat([h_dd, h_d[edge_source], h_d0[edge_source]], 1))
+            from_tracks = self.message_track(
+                torch.cat([h_td, h_d[track_edge_detection], h_d0[track_edge_detection]], 1))
+            if not self.use_track_nodes:
+                from_tracks = from_tracks * 0.0
+            to_tracks = self.message_to_track(torch.cat([h_td, h_t[track_edge_track], h_t0[track_edge_track]], 1))
+            h_d = self.update_detection(torch.cat([scatter_sum(past, edge_target, num_detections),
+                                                   scatter_sum(future, edge_source, num_detections),
+                                                   scatter_sum(from_tracks, track_edge_detection, num_detections)], 1))
+            h_t = self.update_track(scatter_sum(to_tracks, track_edge_track, num_tracks))
+            out.append((self.classify_detection(h_d).squeeze(1), self.classify_detection_edge(h_dd).squeeze(1),
+                        self.classify_track_edge(h_td).squeeze(1)))
+        if self.iterations == 0:
+            out.append((self.classify_detection(h_d).squeeze(1), self.classify_detection_edge(h_dd).squeeze(1),
+                        self.classify_track_edge(h_td).squeeze(1)))
+        return out
+
+    def forward(self, detection: Tensor, track: Tensor, detection_edge: Tensor, track_edge: Tensor,
+                edge_source: Tensor, edge_target: Tensor, track_edge_track: Tensor,
+                track_edge_detection: Tensor) -> Tuple[Tensor, Tensor, Tensor]:
+        """Probabilities of the last iteration: detections, detection edges, track edges."""
+        last = self.logits_per_iteration(detection, track, detection_edge, track_edge, edge_source,
+                                         edge_target, track_edge_track, track_edge_detection)[-1]
+        return torch.sigmoid(last[0]), torch.sigmoid(last[1]), torch.sigmoid(last[2])
+
+
+def focal_loss(logits: Tensor, labels: Tensor, gamma: float = 1.0) -> Tensor:
+    """Binary focal loss (Lin et al.) on logits, summed; the paper's 'beta = 1' is gamma = 1."""
+    if logits.numel() == 0:
+        return logits.sum()
+    probability = torch.sigmoid(logits)
+    bce = nn.functional.binary_cross_entropy_with_logits(logits, labels, reduction="none")
+    p_true = probability * labels + (1 - probability) * (1 - labels)
+    return ((1 - p_true) ** gamma * bce).sum()
+
+
+def graph_tensors(graph: dict) -> List[Tensor]:
+    """The model's eight inputs from a graph dict of the bindings (numpy arrays)."""
+    def f(name: str, dim: int) -> Tensor:
+        return torch.as_tensor(graph[name], dtype=torch.float32).reshape(-1, dim)
+
+    def i(name: str) -> Tensor:
+        return torch.as_tensor(graph[name], dtype=torch.int64).reshape(-1)
+
+    return [f("detection_features", DETECTION_DIM), f("track_features", TRACK_DIM),
+            f("detection_edge_features", DETECTION_EDGE_DIM), f("track_edge_features", TRACK_EDGE_DIM),
+            i("detection_edge_source"), i("detection_edge_target"), i("track_edge_track_node"),
+            i("track_edge_detection")]

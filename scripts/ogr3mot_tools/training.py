@@ -1,0 +1,156 @@
+"""Training of the NMP network on graphs from the C++ core (ogr3mot_py): batching, the focal loss
+at every iteration, normalisation statistics, export to TorchScript."""
+import argparse
+import json
+import random
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Callable, Dict, List, Sequence
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from .nmp import (DETECTION_DIM, DETECTION_EDGE_DIM, TRACK_DIM, TRACK_EDGE_DIM, NmpNetwork, focal_loss,
+                  graph_tensors)
+
+Graph = Dict[str, np.ndarray]
+
+
+@dataclass
+class TrainingConfig:
+    iterations: int = 4            # L (not given in the paper: chosen by experiment)
+    epochs: int = 4                # paper: 4
+    batch_size: int = 16           # paper: 16 graphs
+    learning_rate: float = 5e-4    # paper: 0.0005, Adam
+    weight_decay: float = 0.01     # paper: 0.01
+    focal_gamma: float = 1.0       # paper: focal loss with "beta" = 1
+    use_focal_loss: bool = True
+    seed: int = 0
+    history: List[float] = field(default_factory=list)  # mean loss per epoch
+
+
+def collate(graphs: Sequence[Graph]) -> tuple:
+    """One disjoint graph from many: node indices of each graph shifted past the previous ones."""
+    parts = [graph_tensors(g) for g in graphs]
+    detection_offset = track_offset = 0
+    inputs: List[List[torch.Tensor]] = [[] for _ in range(8)]
+    for p in parts:
+        for k in range(4):
+            inputs[k].append(p[k])
+        inputs[4].append(p[4] + detection_offset)
+        inputs[5].append(p[5] + detection_offset)
+        inputs[6].append(p[6] + track_offset)
+        inputs[7].append(p[7] + detection_offset)
+        detection_offset += p[0].size(0)
+        track_offset += p[1].size(0)
+    merged = [torch.cat(x, 0) for x in inputs]
+    labels = [torch.cat([torch.as_tensor(g[name], dtype=torch.float32) for g in graphs])
+              for name in ("label_detection", "label_detection_edge", "label_track_edge")]
+    return merged, labels
+
+
+def fit_normalisers(model: NmpNetwork, graphs: Sequence[Graph]) -> None:
+    for normaliser, name, dim in ((model.norm_detection, "detection_features", DETECTION_DIM),
+                                  (model.norm_track, "track_features", TRACK_DIM),
+                                  (model.norm_detection_edge, "detection_edge_features", DETECTION_EDGE_DIM),
+                                  (model.norm_track_edge, "track_edge_features", TRACK_EDGE_DIM)):
+        rows = [torch.as_tensor(g[name], dtype=torch.float32).reshape(-1, dim) for g in graphs]
+        normaliser.fit(torch.cat(rows, 0))
+
+
+def batch_loss(model: NmpNetwork, inputs: List[torch.Tensor], labels: List[torch.Tensor],
+               config: TrainingConfig) -> torch.Tensor:
+    """Loss of every classification at every iteration (Sec. 3.2), each task normalised by its
+    element count."""
+    total = torch.zeros(())
+    per_iteration = model.logits_per_iteration(*inputs)
+    for logits in per_iteration:
+        for output, target in zip(logits, labels):
+            if target.numel() == 0:
+                continue
+            if config.use_focal_loss:
+                loss = focal_loss(output, target, config.focal_gamma)
+            else:
+                loss = torch.nn.functional.binary_cross_entropy_with_logits(output, target, reduction="sum")
+            total = total + loss / target.numel()
+    return total / len(per_iteration)
+
+
+def train(model: NmpNetwork, graphs_of_epoch: Callable[[int], List[Graph]], config: TrainingConfig,
+          device: str = "cpu") -> NmpNetwork:
+    """graphs_of_epoch(e) gives the (freshly augmented) graphs of epoch e."""
+    torch.manual_seed(config.seed)
+    random.seed(config.seed)
+    first = graphs_of_epoch(0)
+    fit_normalisers(model, first)
+    model.to(device).train()
+    optimiser = torch.optim.Adam(model.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay)
+    for epoch in range(config.epochs):
+        graphs = first if epoch == 0 else graphs_of_epoch(epoch)
+        graphs = [g for g in graphs if len(g["detection_features"]) > 0]
+        random.shuffle(graphs)
+        losses = []
+        batches = range(0, len(graphs), config.batch_size)
+        for start in tqdm(batches, desc=f"epoch {epoch + 1}/{config.epochs}", leave=False):
+            inputs, labels = collate(graphs[start:start + config.batch_size])
+            inputs = [x.to(device) for x in inputs]
+            labels = [y.to(device) for y in labels]
+            loss = batch_loss(model, inputs, labels, config)
+            optimiser.zero_grad()
+            loss.backward()
+            optimiser.step()
+            losses.append(float(loss))
+        config.history.append(float(np.mean(losses)) if losses else float("nan"))
+        print(f"epoch {epoch + 1}: mean loss {config.history[-1]:.4f} over {len(losses)} batches")
+    return model.cpu().eval()
+
+
+def export(model: NmpNetwork, path: Path, config: TrainingConfig, extra: dict) -> None:
+    """TorchScript file plus a JSON sidecar describing how it was trained."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    torch.jit.script(model).save(str(path))
+    info = {**asdict(config), **extra, "iterations": model.iterations, "window_frames": model.window_frames,
+            "use_velocity": model.use_velocity, "feature_schema_version": model.feature_schema_version}
+    path.with_suffix(".json").write_text(json.dumps(info, indent=2))
+
+
+def add_graph_arguments(parser: argparse.ArgumentParser) -> None:
+    """The options that say which graphs to make (shared by train.py and export_graphs.py)."""
+    parser.add_argument("--sequences", type=Path, help="folder of training sequence files")
+    parser.add_argument("--split", default=None, help="only this split's scenes (see --splits-file)")
+    parser.add_argument("--splits-file", type=Path, default=None, help="splits.json naming each split's scenes")
+    parser.add_argument("--config", type=Path, help="pipeline YAML the model will run with")
+    parser.add_argument("--no-augmentation", action="store_true", help="graphs as they are")
+    parser.add_argument("--drop-detection", type=float, default=0.1, help="augmentation: P(detection removed)")
+    parser.add_argument("--position-noise", type=float, default=0.1, help="augmentation: xy noise std (m)")
+    parser.add_argument("--end-object", type=float, default=0.1,
+                        help="augmentation: P(an object's detections stop at a random time)")
+    parser.add_argument("--drop-track", type=float, default=0.1,
+                        help="augmentation: P(a track is left out of a graph, its detections kept)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of augmentation, shuffling and weights")
+
+
+def training_files(args: argparse.Namespace) -> List[Path]:
+    files = sorted(args.sequences.glob("*.json"))
+    if args.split:
+        scenes = set(json.loads(args.splits_file.read_text())[args.split])
+        files = [f for f in files if f.stem in scenes]
+    if not files:
+        raise SystemExit("no training sequences")
+    return files
+
+
+def epoch_graphs(files: Sequence[Path], args: argparse.Namespace, epoch: int) -> List[Graph]:
+    """The stage-one graphs of one epoch, augmented with seeds fixed by (seed, epoch, file)."""
+    import ogr3mot_py
+
+    graphs: List[Graph] = []
+    for k, path in enumerate(files):
+        seed = args.seed * 100000 + epoch * 1000 + k
+        augmentation = ogr3mot_py.Augmentation(seed=seed)
+        if not args.no_augmentation:
+            augmentation = ogr3mot_py.Augmentation(args.drop_detection, args.position_noise, args.end_object,
+                                                   args.drop_track, seed)
+        graphs += ogr3mot_py.generate_graphs(str(path), str(args.config), augmentation)
+    return graphs

@@ -1,0 +1,69 @@
+#!/usr/bin/env python3
+"""Trains the NMP network (stage one, "offline": tracks built from ground-truth associations
+through the Kalman filter) on graphs that the C++ core builds from sequence files, with the
+paper's four augmentations redrawn every epoch, and exports it to TorchScript for the C++
+classifier (ogr3mot_track --classifier nmp --model FILE, or the tracker nodelet).
+
+Example (KITTI):
+  scripts/train.py --sequences /tmp/kitti/sequences --split kitti_train \\
+      --splits-file /tmp/kitti/nuscenes/v1.0-kitti/splits.json \\
+      --config config/tracker_kitti.yaml --out models/kitti_stage1.pt
+Needs the bindings (ogr3mot_py) of a built workspace on PYTHONPATH: source its devel/setup.bash."""
+import argparse
+import json
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from ogr3mot_tools.graph_shards import load_shard  # noqa: E402
+from ogr3mot_tools.nmp import NmpNetwork  # noqa: E402
+from ogr3mot_tools.training import (TrainingConfig, add_graph_arguments, epoch_graphs, export,  # noqa: E402
+                                    train, training_files)
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    add_graph_arguments(parser)
+    parser.add_argument("--shards", type=Path, default=None,
+                        help="train on exported shards (epoch-<e>.npz, scripts/export_graphs.py) instead "
+                             "of making graphs: for machines without the C++ core")
+    parser.add_argument("--use-velocity", choices=["yes", "no"], default=None,
+                        help="with --shards: whether the graphs have velocity features (default: yes)")
+    parser.add_argument("--out", type=Path, required=True, help="TorchScript file to write (+ .json sidecar)")
+    parser.add_argument("--iterations", type=int, default=4, help="NMP iterations L (0 = no message passing)")
+    parser.add_argument("--epochs", type=int, default=4, help="epochs (paper: 4)")
+    parser.add_argument("--batch-size", type=int, default=16, help="graphs per batch (paper: 16)")
+    parser.add_argument("--learning-rate", type=float, default=5e-4, help="Adam learning rate (paper: 5e-4)")
+    parser.add_argument("--weight-decay", type=float, default=0.01, help="weight decay (paper: 0.01)")
+    parser.add_argument("--no-focal-loss", action="store_true", help="plain binary cross-entropy")
+    parser.add_argument("--device", default="cpu", help="torch device for training (cpu, cuda)")
+    args = parser.parse_args()
+
+    import torch
+
+    if args.shards:
+        def graphs_of_epoch(epoch: int) -> list:
+            return load_shard(args.shards / f"epoch-{epoch % len(list(args.shards.glob('epoch-*.npz')))}.npz")
+        use_velocity = args.use_velocity != "no"
+        sources = {"shards": str(args.shards)}
+    else:
+        files = training_files(args)
+        use_velocity = json.loads(files[0].read_text())["detector"]["has_velocity"]
+
+        def graphs_of_epoch(epoch: int) -> list:
+            return epoch_graphs(files, args, epoch)
+        sources = {"sequences": [f.stem for f in files], "config": str(args.config)}
+
+    config = TrainingConfig(iterations=args.iterations, epochs=args.epochs, batch_size=args.batch_size,
+                            learning_rate=args.learning_rate, weight_decay=args.weight_decay,
+                            use_focal_loss=not args.no_focal_loss, seed=args.seed)
+    torch.manual_seed(args.seed)
+    model = NmpNetwork(iterations=args.iterations, use_velocity=use_velocity)
+    model = train(model, graphs_of_epoch, config, args.device)
+    export(model, args.out, config, {**sources, "augmentation": not args.no_augmentation})
+    print(f"wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,16 @@
+#include "ogr3mot/pipeline_classifier.h"
+
+#include "ogr3mot/classifier_factory.h"
+#include "ogr3mot/nmp_classifier.h"
+
+namespace ogr3mot {
+
+std::unique_ptr<Classifier> makePipelineClassifier(const PipelineConfig& config, LogSink& log) {
+  if (config.classifier != "nmp") return makeClassifier(config);
+  if (config.model_path.empty()) throw ConfigError("classifier 'nmp' needs a model_path");
+  return std::make_unique<NmpClassifier>(config.model_path, computeDeviceFromName(config.device),
+                                         config.tracker.window_frames,
+                                         config.tracker.graph.use_velocity, log);
+}
+
+}  // namespace ogr3mot
