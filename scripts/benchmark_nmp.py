@@ -23,7 +23,13 @@ def main() -> int:
     parser.add_argument("--shard", type=Path, required=True, help="graph shard (.npz)")
     parser.add_argument("--device", default="cpu", help="cpu or cuda")
     parser.add_argument("--graphs", type=int, default=500, help="graphs timed (after 20 warm-up runs)")
+    parser.add_argument("--jit-fusion", action="store_true",
+                        help="keep TorchScript's GPU kernel fusion on (off by default: with graphs of "
+                             "changing size it recompiles, and torch 2.11 failed on it with a dtype error)")
     args = parser.parse_args()
+    if not args.jit_fusion:
+        torch._C._jit_set_texpr_fuser_enabled(False)
+        torch._C._jit_override_can_fuse_on_gpu(False)
     model = torch.jit.load(str(args.model), map_location=args.device).eval()
     graphs = [g for g in load_shard(args.shard) if len(g["detection_features"]) > 0][:args.graphs]
     inputs = [[x.to(args.device) for x in graph_tensors(g)] for g in graphs]

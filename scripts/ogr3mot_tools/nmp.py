@@ -94,6 +94,12 @@ class NmpNetwork(nn.Module):
         self.classify_detection = mlp([e, 128, 32, 8, 1], last_relu=False)
         self.classify_detection_edge = mlp([e, 128, 32, 8, 1], last_relu=False)
         self.classify_track_edge = mlp([e, 128, 32, 8, 1], last_relu=False)
+        # He initialisation: with PyTorch's default the ~16 ReLU layers between input and logits
+        # shrink activations and gradients to nothing, and every L >= 1 model learns only biases.
+        for module in self.modules():
+            if isinstance(module, nn.Linear):
+                nn.init.kaiming_normal_(module.weight, nonlinearity="relu")
+                nn.init.zeros_(module.bias)
 
     def logits_per_iteration(self, detection: Tensor, track: Tensor, detection_edge: Tensor,
                              track_edge: Tensor, edge_source: Tensor, edge_target: Tensor,
