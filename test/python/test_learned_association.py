@@ -1,0 +1,108 @@
+"""The learned association end to end on a tiny generated set: bindings give labelled graphs from
+the C++ core, training lowers the loss, the exported TorchScript runs in the C++ classifier with
+the same outputs as in Python, and the tracker CLI tracks with it."""
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from conftest import REPO_ROOT, ogr3mot_binary
+from ogr3mot_tools.nmp import NmpNetwork, graph_tensors
+from ogr3mot_tools.sequence import write_sequence
+from ogr3mot_tools.synthetic import SceneConfig, generate_scene
+from ogr3mot_tools.training import TrainingConfig, export, train
+
+CONFIG = REPO_ROOT / "config" / "tracker.yaml"
+
+
+def bindings():
+    import ogr3mot_py as module  # built by scripts/test.sh, on PYTHONPATH from devel/setup.bash
+
+    return module
+
+
+@pytest.fixture(scope="module")
+def scenes(tmp_path_factory) -> list[Path]:
+    folder = tmp_path_factory.mktemp("scenes")
+    paths = []
+    for seed in range(2):
+        path = folder / f"scene-{seed}.json"
+        write_sequence(generate_scene(f"scene-{seed}", 500 + seed, SceneConfig(duration_s=8.0, objects=15)), path)
+        paths.append(path)
+    return paths
+
+
+def test_graphs_and_labels_come_from_the_cpp_core(scenes) -> None:
+    py = bindings()
+    graphs = py.generate_graphs(str(scenes[0]), str(CONFIG))
+    assert len(graphs) == 16  # one graph per frame
+    g = graphs[8]
+    assert g["num_frames"] == 3
+    assert g["detection_features"].shape[1] == py.DETECTION_FEATURE_DIM == 19
+    assert g["track_features"].shape[1] == py.TRACK_FEATURE_DIM
+    # Labels follow the ground truth ids of the same graph.
+    gt = g["detection_gt"]
+    np.testing.assert_array_equal(g["label_detection"], (gt >= 0).astype(np.float32))
+    same = (gt[g["detection_edge_source"]] == gt[g["detection_edge_target"]]) & (gt[g["detection_edge_source"]] >= 0)
+    np.testing.assert_array_equal(g["label_detection_edge"], same.astype(np.float32))
+    track_gt = g["track_gt"][g["track_node_track"][g["track_edge_track_node"]]]
+    np.testing.assert_array_equal(g["label_track_edge"],
+                                  ((track_gt == gt[g["track_edge_detection"]]) & (track_gt >= 0)).astype(np.float32))
+    assert len(g["track_gt"]) > 0 and g["label_track_edge"].sum() > 0
+
+
+def test_augmentations_are_seeded_and_change_the_graphs(scenes) -> None:
+    py = bindings()
+    plain = py.generate_graphs(str(scenes[0]), str(CONFIG))
+    strong = py.Augmentation(drop_detection=0.3, position_noise=0.5, end_object=0.5, drop_track=0.5, seed=4)
+    a = py.generate_graphs(str(scenes[0]), str(CONFIG), strong)
+    b = py.generate_graphs(str(scenes[0]), str(CONFIG), strong)
+    assert all(np.array_equal(x["detection_features"], y["detection_features"]) for x, y in zip(a, b))
+    assert sum(len(g["detection_features"]) for g in a) < sum(len(g["detection_features"]) for g in plain)
+    assert sum(len(g["track_gt"]) for g in a) < sum(len(g["track_gt"]) for g in plain)
+
+
+def test_training_lowers_the_loss_and_the_export_runs_identically_in_cpp(scenes, tmp_path) -> None:
+    py = bindings()
+    graphs = [g for path in scenes for g in py.generate_graphs(str(path), str(CONFIG))]
+    config = TrainingConfig(iterations=2, epochs=3, batch_size=8, seed=1)
+    torch.manual_seed(1)
+    model = train(NmpNetwork(iterations=2, use_velocity=True), lambda epoch: graphs, config)
+    assert config.history[-1] < config.history[0]
+
+    path = tmp_path / "model.pt"
+    export(model, path, config, {"test": True})
+    assert json.loads(path.with_suffix(".json").read_text())["iterations"] == 2
+    cpp = py.NmpClassifier(str(path), "cpu", 3, True)
+    for g in graphs[5:9]:
+        with torch.no_grad():
+            expected = [x.numpy() for x in model(*graph_tensors(g))]
+        got = cpp.classify(g)
+        for name, reference in zip(("detection", "detection_edge", "track_edge"), expected):
+            np.testing.assert_allclose(got[name], reference, atol=1e-5, rtol=0)
+
+    # The tracker CLI runs with it; a model trained for other settings is refused with a reason.
+    results = tmp_path / "results.json"
+    run = subprocess.run([str(ogr3mot_binary()), "--config", str(CONFIG), "--classifier", "nmp", "--model",
+                          str(path), "--device", "cuda", "--quiet", "--output", str(results), str(scenes[0])],
+                         capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    assert len(json.loads(results.read_text())["results"]) == 16
+    with pytest.raises(py.ModelLoadError, match="trained with T = 3, configured T = 4"):
+        py.NmpClassifier(str(path), "cpu", 4, True)
+    with pytest.raises(py.ModelLoadError, match="trained with velocity features, configured without"):
+        py.NmpClassifier(str(path), "cpu", 3, False)
+
+
+def test_a_torchscript_file_that_is_not_an_nmp_model_is_refused(tmp_path) -> None:
+    py = bindings()
+    path = tmp_path / "other.pt"
+    torch.jit.script(torch.nn.Linear(2, 2)).save(str(path))
+    with pytest.raises(py.ModelLoadError, match="no 'feature_schema_version' attribute"):
+        py.NmpClassifier(str(path), "cpu", 3, True)
+    with pytest.raises(py.ModelLoadError, match="does not exist"):
+        py.NmpClassifier(str(tmp_path / "missing.pt"), "cpu", 3, True)
