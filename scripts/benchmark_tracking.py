@@ -25,7 +25,7 @@ from ogr3mot_tools.evaluation import COUNT_METRICS, evaluate_tracking, write_rep
 from ogr3mot_tools.results import result_box, write_results  # noqa: E402
 from ogr3mot_tools.sequence import read_sequence  # noqa: E402
 
-OGR3MOT_CLASSIFIERS = ("heuristic", "oracle")
+OGR3MOT_CLASSIFIERS = ("heuristic", "oracle", "nmp")
 COLUMNS = ("amota", "amotp", "mota", "ids", "frag", "hota", "idf1")
 
 
@@ -60,10 +60,15 @@ def run_baseline(name: str, files: list[Path], out: Path) -> float:
     return 1000.0 * seconds / max(frames, 1)
 
 
-def run_ogr3mot(binary: Path, config: Path, classifier: str, files: list[Path], out: Path) -> float:
+def run_ogr3mot(binary: Path, config: Path, classifier: str, files: list[Path], out: Path,
+                model: Path | None) -> float:
     timing = out.with_suffix(".timing.json")
     command = [str(binary), "--config", str(config), "--classifier", classifier, "--output", str(out),
                "--timing", str(timing), "--quiet", *map(str, files)]
+    if classifier == "nmp":
+        if model is None:
+            raise SystemExit("ogr3mot-nmp needs --model")
+        command += ["--model", str(model), "--device", "cpu"]
     subprocess.run(command, check=True, stderr=subprocess.DEVNULL)
     return json.loads(timing.read_text())["complete_ms_per_frame"]
 
@@ -95,7 +100,8 @@ def main() -> int:
     parser.add_argument("--binary", type=Path, default=None,
                         help="ogr3mot_track executable (default: from the test workspace)")
     parser.add_argument("--trackers", default="centerpoint,ab3dmot,simpletrack,ogr3mot-heuristic,ogr3mot-oracle",
-                        help="comma-separated rows: baselines and ogr3mot-<classifier>")
+                        help="comma-separated rows: baselines and ogr3mot-<classifier> (heuristic, oracle, nmp)")
+    parser.add_argument("--model", type=Path, default=None, help="TorchScript model of the ogr3mot-nmp row")
     parser.add_argument("--jobs", type=int, default=2, help="evaluations run in parallel")
     parser.add_argument("--out", type=Path, required=True, help="output folder")
     args = parser.parse_args()
@@ -116,7 +122,7 @@ def main() -> int:
         if name in BASELINES:
             timings[name] = run_baseline(name, files, results)
         elif name.startswith("ogr3mot-") and name.split("-", 1)[1] in OGR3MOT_CLASSIFIERS:
-            timings[name] = run_ogr3mot(binary, args.config, name.split("-", 1)[1], files, results)
+            timings[name] = run_ogr3mot(binary, args.config, name.split("-", 1)[1], files, results, args.model)
         else:
             raise SystemExit(f"unknown tracker '{name}'")
         jobs.append((name, results, args.dataroot, args.version, args.split, args.out / name))
