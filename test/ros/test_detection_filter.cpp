@@ -10,8 +10,11 @@
 #include <mutex>
 
 #include "ogr3mot/Detection3DArray.h"
+#include "ros_test_support.h"
 
 namespace {
+
+using ogr3mot::test::waitFor;
 
 ogr3mot::Detection3D detection(const std::string& label, double x, double score) {
   ogr3mot::Detection3D d;
@@ -41,15 +44,6 @@ class LastMessage {
   std::mutex mutex_;
   ogr3mot::Detection3DArray::ConstPtr last_;
 };
-
-bool waitFor(const std::function<bool()>& condition, double timeout_s) {
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (ros::ok() && ros::WallTime::now() < deadline) {
-    if (condition()) return true;
-    ros::WallDuration(0.01).sleep();
-  }
-  return condition();
-}
 
 }  // namespace
 
@@ -106,12 +100,5 @@ TEST(DetectionFilterNodelet, InProcessCleanArrayIsForwardedWithoutACopy) {
 }
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_detection_filter");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int result = RUN_ALL_TESTS();
-  spinner.stop();
-  ros::shutdown();
-  return result;
+  return ogr3mot::test::runRosTests(argc, argv, "test_detection_filter", 2);
 }

@@ -18,18 +18,12 @@
 #include <vector>
 
 #include "ogr3mot/Detection3DArray.h"
+#include "ros_test_support.h"
 #include "ogr3mot/Track3DArray.h"
 
 namespace {
 
-bool waitFor(const std::function<bool()>& condition, double timeout_s) {
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (ros::ok() && ros::WallTime::now() < deadline) {
-    if (condition()) return true;
-    ros::WallDuration(0.01).sleep();
-  }
-  return condition();
-}
+using ogr3mot::test::waitFor;
 
 template <typename M>
 class Inbox {
@@ -229,12 +223,5 @@ TEST(PipelineInProcess, TracksReachEveryConsumerWithoutACopy) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_tracker_pipeline");
-  ros::AsyncSpinner spinner(4);
-  spinner.start();
-  const int result = RUN_ALL_TESTS();
-  spinner.stop();
-  ros::shutdown();
-  return result;
+  return ogr3mot::test::runRosTests(argc, argv, "test_tracker_pipeline", 4);
 }
