@@ -28,6 +28,9 @@ class TrainingConfig:
     use_focal_loss: bool = True
     seed: int = 0
     history: List[float] = field(default_factory=list)  # mean loss per epoch
+    # Per epoch, per head (detection, detection_edge, track_edge): accuracy, precision and recall
+    # at the 0.5 threshold, measured on that epoch's graphs after the epoch.
+    head_metrics: List[Dict[str, Dict[str, float]]] = field(default_factory=list)
 
 
 def collate(graphs: Sequence[Graph]) -> tuple:
@@ -77,6 +80,35 @@ def batch_loss(model: NmpNetwork, inputs: List[torch.Tensor], labels: List[torch
     return total / len(per_iteration)
 
 
+HEADS = ("detection", "detection_edge", "track_edge")
+
+
+@torch.no_grad()
+def head_metrics(model: NmpNetwork, graphs: Sequence[Graph], batch_size: int, device: str) -> Dict[str, Dict[str, float]]:
+    """Accuracy, precision and recall of each head at 0.5 over the graphs."""
+    counts = {head: [0, 0, 0, 0] for head in HEADS}  # tp, fp, fn, tn
+    model.eval()
+    for start in range(0, len(graphs), batch_size):
+        inputs, labels = collate(graphs[start:start + batch_size])
+        outputs = model(*[x.to(device) for x in inputs])
+        for head, output, target in zip(HEADS, outputs, labels):
+            predicted = output.cpu() >= 0.5
+            actual = target >= 0.5
+            c = counts[head]
+            c[0] += int((predicted & actual).sum())
+            c[1] += int((predicted & ~actual).sum())
+            c[2] += int((~predicted & actual).sum())
+            c[3] += int((~predicted & ~actual).sum())
+    model.train()
+    metrics = {}
+    for head, (tp, fp, fn, tn) in counts.items():
+        total = tp + fp + fn + tn
+        metrics[head] = {"accuracy": (tp + tn) / total if total else float("nan"),
+                         "precision": tp / (tp + fp) if tp + fp else float("nan"),
+                         "recall": tp / (tp + fn) if tp + fn else float("nan")}
+    return metrics
+
+
 def train(model: NmpNetwork, graphs_of_epoch: Callable[[int], List[Graph]], config: TrainingConfig,
           device: str = "cpu") -> NmpNetwork:
     """graphs_of_epoch(e) gives the (freshly augmented) graphs of epoch e."""
@@ -102,7 +134,10 @@ def train(model: NmpNetwork, graphs_of_epoch: Callable[[int], List[Graph]], conf
             optimiser.step()
             losses.append(float(loss))
         config.history.append(float(np.mean(losses)) if losses else float("nan"))
-        print(f"epoch {epoch + 1}: mean loss {config.history[-1]:.4f} over {len(losses)} batches")
+        config.head_metrics.append(head_metrics(model, graphs, config.batch_size, device))
+        summary = ", ".join(f"{head} acc {m['accuracy']:.3f} P {m['precision']:.3f} R {m['recall']:.3f}"
+                            for head, m in config.head_metrics[-1].items())
+        print(f"epoch {epoch + 1}: mean loss {config.history[-1]:.4f} over {len(losses)} batches; {summary}")
     return model.cpu().eval()
 
 

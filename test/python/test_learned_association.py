@@ -73,6 +73,8 @@ def test_training_lowers_the_loss_and_the_export_runs_identically_in_cpp(scenes,
     torch.manual_seed(1)
     model = train(NmpNetwork(iterations=2, use_velocity=True), lambda epoch: graphs, config)
     assert config.history[-1] < config.history[0]
+    first, last = config.head_metrics[0], config.head_metrics[-1]
+    assert last["detection_edge"]["accuracy"] > first["detection_edge"]["accuracy"]
 
     path = tmp_path / "model.pt"
     export(model, path, config, {"test": True})
