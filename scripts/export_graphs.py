@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
 """Exports seeded, augmented training graphs (stage one) from the C++ core to shard files, one
-per epoch (epoch-<e>.npz), for scripts/train.py --shards on a machine without the core.
+per epoch (epoch-<e>.npz) and their provenance (meta.json), for scripts/train.py --shards on a machine without the core.
 
 Example:
   scripts/export_graphs.py --sequences /tmp/kitti/sequences --split kitti_train \\
       --splits-file /tmp/kitti/nuscenes/v1.0-kitti/splits.json --config config/tracker_kitti.yaml \\
       --epochs 4 --out /tmp/kitti_shards"""
 import argparse
+import json
 import sys
 from pathlib import Path
 
@@ -14,7 +15,7 @@ from tqdm import tqdm
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from ogr3mot_tools.graph_shards import save_shard  # noqa: E402
-from ogr3mot_tools.training import add_graph_arguments, epoch_graphs, training_files  # noqa: E402
+from ogr3mot_tools.training import add_graph_arguments, epoch_graphs, graph_sources, training_files  # noqa: E402
 
 
 def main() -> int:
@@ -24,6 +25,8 @@ def main() -> int:
     parser.add_argument("--out", type=Path, required=True, help="folder for epoch-<e>.npz")
     args = parser.parse_args()
     files = training_files(args)
+    args.out.mkdir(parents=True, exist_ok=True)
+    (args.out / "meta.json").write_text(json.dumps({**graph_sources(files, args), "epochs": args.epochs}, indent=2))
     for epoch in tqdm(range(args.epochs), desc="exporting shards"):
         graphs = epoch_graphs(files, args, epoch)
         save_shard(graphs, args.out / f"epoch-{epoch}.npz")

@@ -18,17 +18,15 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from ogr3mot_tools.graph_shards import load_shard  # noqa: E402
 from ogr3mot_tools.nmp import NmpNetwork  # noqa: E402
 from ogr3mot_tools.training import (TrainingConfig, add_graph_arguments, epoch_graphs, export,  # noqa: E402
-                                    train, training_files)
+                                    graph_sources, save_checkpoint, train, training_files)
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     add_graph_arguments(parser)
     parser.add_argument("--shards", type=Path, default=None,
-                        help="train on exported shards (epoch-<e>.npz, scripts/export_graphs.py) instead "
-                             "of making graphs: for machines without the C++ core")
-    parser.add_argument("--use-velocity", choices=["yes", "no"], default=None,
-                        help="with --shards: whether the graphs have velocity features (default: yes)")
+                        help="train on exported shards (epoch-<e>.npz + meta.json, scripts/export_graphs.py) "
+                             "instead of making graphs: for machines without the C++ core")
     parser.add_argument("--out", type=Path, required=True, help="TorchScript file to write (+ .json sidecar)")
     parser.add_argument("--iterations", type=int, default=4, help="NMP iterations L (0 = no message passing)")
     parser.add_argument("--epochs", type=int, default=4, help="epochs (paper: 4)")
@@ -36,32 +34,45 @@ def main() -> int:
     parser.add_argument("--learning-rate", type=float, default=5e-4, help="Adam learning rate (paper: 5e-4)")
     parser.add_argument("--weight-decay", type=float, default=0.01, help="weight decay (paper: 0.01)")
     parser.add_argument("--no-focal-loss", action="store_true", help="plain binary cross-entropy")
+    parser.add_argument("--no-node-features", action="store_true", help="ablation: node inputs zeroed")
+    parser.add_argument("--no-edge-features", action="store_true", help="ablation: edge inputs zeroed")
     parser.add_argument("--device", default="cpu", help="torch device for training (cpu, cuda)")
+    parser.add_argument("--checkpoints", type=Path, default=None,
+                        help="folder for the per-epoch checkpoint and training_log.csv; a run that finds a "
+                             "checkpoint there resumes (default: <out>-checkpoints next to --out)")
+    parser.add_argument("--no-export", action="store_true",
+                        help="write only the final checkpoint (final.pt), to export with "
+                             "scripts/export_model.py where the deployment's torch runs")
     args = parser.parse_args()
 
     import torch
 
     if args.shards:
+        shard_files = sorted(args.shards.glob("epoch-*.npz"))
+        sources = json.loads((args.shards / "meta.json").read_text())
+
         def graphs_of_epoch(epoch: int) -> list:
-            return load_shard(args.shards / f"epoch-{epoch % len(list(args.shards.glob('epoch-*.npz')))}.npz")
-        use_velocity = args.use_velocity != "no"
-        sources = {"shards": str(args.shards)}
+            return load_shard(shard_files[epoch % len(shard_files)])
     else:
         files = training_files(args)
-        use_velocity = json.loads(files[0].read_text())["detector"]["has_velocity"]
+        sources = graph_sources(files, args)
 
         def graphs_of_epoch(epoch: int) -> list:
             return epoch_graphs(files, args, epoch)
-        sources = {"sequences": [f.stem for f in files], "config": str(args.config)}
 
     config = TrainingConfig(iterations=args.iterations, epochs=args.epochs, batch_size=args.batch_size,
                             learning_rate=args.learning_rate, weight_decay=args.weight_decay,
                             use_focal_loss=not args.no_focal_loss, seed=args.seed)
     torch.manual_seed(args.seed)
-    model = NmpNetwork(iterations=args.iterations, use_velocity=use_velocity)
-    model = train(model, graphs_of_epoch, config, args.device)
-    export(model, args.out, config, {**sources, "augmentation": not args.no_augmentation})
-    print(f"wrote {args.out}")
+    model = NmpNetwork(iterations=args.iterations, use_velocity=sources["use_velocity"],
+                       use_node_features=not args.no_node_features, use_edge_features=not args.no_edge_features)
+    checkpoints = args.checkpoints or args.out.with_name(args.out.stem + "-checkpoints")
+    model = train(model, graphs_of_epoch, config, args.device, checkpoints, sources)
+    save_checkpoint(checkpoints / "final.pt", model, None, config, sources)
+    if not args.no_export:
+        export(model, args.out, config, sources)
+        print(f"wrote {args.out}")
+    print(f"final checkpoint {checkpoints / 'final.pt'}, log {checkpoints / 'training_log.csv'}")
     return 0
 
 

@@ -1,5 +1,7 @@
 #include "ogr3mot/nmp_classifier.h"
 
+#include <algorithm>
+#include <cstring>
 #include <sstream>
 
 #include "ogr3mot/object_class.h"
@@ -8,21 +10,38 @@ namespace ogr3mot {
 
 namespace {
 
-torch::Tensor floats(const std::vector<float>& values, int dim) {
-  // from_blob does not copy; the model only reads its inputs.
-  return torch::from_blob(const_cast<float*>(values.data()),
-                          {static_cast<std::int64_t>(values.size() / dim), dim}, torch::kFloat32);
+// The model's eight inputs as (data, element count, columns, dtype), in its argument order.
+struct InputArray {
+  const void* data;
+  std::size_t elements;
+  std::int64_t columns;  // 0: a vector
+  torch::ScalarType type;
+  std::size_t bytes() const { return elements * (type == torch::kFloat32 ? sizeof(float) : sizeof(std::int64_t)); }
+};
+
+std::array<InputArray, 8> inputArrays(const TrackingGraph& g) {
+  return {{{g.detection_features.data(), g.detection_features.size(), kDetectionFeatureDim, torch::kFloat32},
+           {g.track_features.data(), g.track_features.size(), kTrackFeatureDim, torch::kFloat32},
+           {g.detection_edge_features.data(), g.detection_edge_features.size(), kDetectionEdgeFeatureDim,
+            torch::kFloat32},
+           {g.track_edge_features.data(), g.track_edge_features.size(), kTrackEdgeFeatureDim, torch::kFloat32},
+           {g.detection_edge_source.data(), g.detection_edge_source.size(), 0, torch::kInt64},
+           {g.detection_edge_target.data(), g.detection_edge_target.size(), 0, torch::kInt64},
+           {g.track_edge_track_node.data(), g.track_edge_track_node.size(), 0, torch::kInt64},
+           {g.track_edge_detection.data(), g.track_edge_detection.size(), 0, torch::kInt64}}};
 }
 
-torch::Tensor indices(const std::vector<std::int64_t>& values) {
-  return torch::from_blob(const_cast<std::int64_t*>(values.data()),
-                          {static_cast<std::int64_t>(values.size())}, torch::kInt64);
+// A tensor over memory owned elsewhere (the graph or a staging buffer); the model only reads it.
+torch::Tensor view(void* data, const InputArray& array, const torch::Device& device) {
+  const auto options = torch::TensorOptions().dtype(array.type).device(device);
+  if (array.columns == 0) return torch::from_blob(data, {static_cast<std::int64_t>(array.elements)}, options);
+  return torch::from_blob(data, {static_cast<std::int64_t>(array.elements) / array.columns, array.columns},
+                          options);
 }
 
-void copyScores(const torch::Tensor& probabilities, std::vector<float>& out) {
-  const torch::Tensor cpu = probabilities.to(torch::kCPU, torch::kFloat32).contiguous();
-  out.assign(cpu.data_ptr<float>(), cpu.data_ptr<float>() + cpu.numel());
-}
+constexpr std::size_t kAlignment = 256;  // keeps every device view aligned for vector loads
+
+std::size_t aligned(std::size_t bytes) { return (bytes + kAlignment - 1) / kAlignment * kAlignment; }
 
 template <typename T>
 T attribute(torch::jit::Module& module, const std::string& path, const char* name) {
@@ -77,22 +96,57 @@ NmpClassifier::NmpClassifier(const std::string& model_path, ComputeDevice device
                                model_->deviceDescription());
 }
 
+std::vector<c10::IValue> NmpClassifier::inputsOnCpu(const TrackingGraph& graph) const {
+  std::vector<c10::IValue> inputs;
+  for (const InputArray& array : inputArrays(graph)) {
+    inputs.emplace_back(view(const_cast<void*>(array.data), array, model_->device()));
+  }
+  return inputs;
+}
+
+std::vector<c10::IValue> NmpClassifier::inputsOnCuda(const TrackingGraph& graph) {
+  const std::array<InputArray, 8> arrays = inputArrays(graph);
+  std::size_t total = 0;
+  for (const InputArray& array : arrays) total += aligned(array.bytes());
+  if (!host_staging_.defined() || static_cast<std::size_t>(host_staging_.numel()) < total) {
+    const auto capacity = static_cast<std::int64_t>(std::max<std::size_t>(2 * total, 1 << 16));
+    host_staging_ = torch::empty({capacity}, torch::TensorOptions().dtype(torch::kUInt8).pinned_memory(true));
+    device_staging_ = torch::empty({capacity}, torch::TensorOptions().dtype(torch::kUInt8).device(model_->device()));
+  }
+  auto* host = host_staging_.data_ptr<std::uint8_t>();
+  std::size_t offset = 0;
+  for (const InputArray& array : arrays) {
+    if (array.bytes() > 0) std::memcpy(host + offset, array.data, array.bytes());
+    offset += aligned(array.bytes());
+  }
+  // Asynchronous on the current stream, so ordered before the forward; the host buffer is not
+  // touched again until the scores have come back (a synchronising copy).
+  device_staging_.narrow(0, 0, static_cast<std::int64_t>(total))
+      .copy_(host_staging_.narrow(0, 0, static_cast<std::int64_t>(total)), /*non_blocking=*/true);
+  std::vector<c10::IValue> inputs;
+  auto* device = device_staging_.data_ptr<std::uint8_t>();
+  offset = 0;
+  for (const InputArray& array : arrays) {
+    inputs.emplace_back(view(device + offset, array, model_->device()));
+    offset += aligned(array.bytes());
+  }
+  return inputs;
+}
+
 void NmpClassifier::classify(const TrackingGraph& graph, GraphScores& scores) {
-  const torch::Device& device = model_->device();
-  std::vector<c10::IValue> inputs = {
-      floats(graph.detection_features, kDetectionFeatureDim).to(device),
-      floats(graph.track_features, kTrackFeatureDim).to(device),
-      floats(graph.detection_edge_features, kDetectionEdgeFeatureDim).to(device),
-      floats(graph.track_edge_features, kTrackEdgeFeatureDim).to(device),
-      indices(graph.detection_edge_source).to(device),
-      indices(graph.detection_edge_target).to(device),
-      indices(graph.track_edge_track_node).to(device),
-      indices(graph.track_edge_detection).to(device),
-  };
+  std::vector<c10::IValue> inputs = model_->onCuda() ? inputsOnCuda(graph) : inputsOnCpu(graph);
   const auto outputs = model_->forward(std::move(inputs)).toTuple();
-  copyScores(outputs->elements()[0].toTensor(), scores.detection);
-  copyScores(outputs->elements()[1].toTensor(), scores.detection_edge);
-  copyScores(outputs->elements()[2].toTensor(), scores.track_edge);
+  const torch::Tensor& detection = outputs->elements()[0].toTensor();
+  const torch::Tensor& detection_edge = outputs->elements()[1].toTensor();
+  const torch::Tensor& track_edge = outputs->elements()[2].toTensor();
+  // One copy back (one synchronisation) for all three score vectors.
+  const torch::Tensor all = torch::cat({detection, detection_edge, track_edge}).to(torch::kCPU, torch::kFloat32);
+  const float* values = all.data_ptr<float>();
+  scores.detection.assign(values, values + detection.numel());
+  values += detection.numel();
+  scores.detection_edge.assign(values, values + detection_edge.numel());
+  values += detection_edge.numel();
+  scores.track_edge.assign(values, values + track_edge.numel());
 }
 
 }  // namespace ogr3mot

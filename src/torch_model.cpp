@@ -1,5 +1,6 @@
 #include "ogr3mot/torch_model.h"
 
+#include <torch/csrc/jit/passes/tensorexpr_fuser.h>
 #include <torch/cuda.h>
 
 #include <fstream>
@@ -47,7 +48,12 @@ torch::jit::Module loadModule(const std::string& path, const torch::Device& devi
 }  // namespace
 
 TorchModel::TorchModel(const std::string& path, ComputeDevice requested, LogSink& log)
-    : path_(path), device_(chooseDevice(requested, log)), module_(loadModule(path, device_)) {}
+    : path_(path), device_(chooseDevice(requested, log)), module_(loadModule(path, device_)) {
+  // TorchScript's kernel fuser specialises on tensor shapes, and every frame's graph has other
+  // sizes: it would recompile in the loop (latency spikes), and on torch 2.11 with CUDA it failed
+  // outright on the NMP network (a dtype error). Process-wide, and the unfused graph is fast.
+  torch::jit::setTensorExprFuserEnabled(false);
+}
 
 c10::IValue TorchModel::forward(std::vector<c10::IValue> inputs) {
   const torch::NoGradGuard no_grad;

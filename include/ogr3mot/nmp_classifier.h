@@ -1,10 +1,11 @@
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <memory>
 #include <string>
 
 #include "ogr3mot/classifier.h"
-#include "ogr3mot/graph_builder.h"
 #include "ogr3mot/log_sink.h"
 #include "ogr3mot/torch_model.h"
 
@@ -18,11 +19,13 @@ struct NmpModelInfo {
   bool use_velocity = true;
 };
 
-// The learned classifier: the TorchScript NMP network of Sec. 3.2 on CUDA or the CPU. The
-// graph's arrays go to the model without conversion (from_blob), one forward per frame, one copy
-// of the three score vectors back. Loading refuses a model whose feature schema, window length,
-// velocity setting or class list differ from this build and config, with a message that says
-// which.
+// The learned classifier: the TorchScript NMP network of Sec. 3.2 on CUDA or the CPU. On the CPU
+// the graph's arrays go to the model without conversion (from_blob); on CUDA they are packed into
+// one pinned staging buffer and sent with one host->device copy. One forward per frame, one copy
+// of the three score vectors back; the staging buffers only grow, so a steady stream allocates
+// nothing. Loading refuses a model whose feature schema, window length, velocity setting or class
+// list differ from this build and config, with a message that says which. Needs no PCL: builds
+// on a machine with only libtorch (test/device).
 class NmpClassifier : public Classifier {
  public:
   NmpClassifier(const std::string& model_path, ComputeDevice device, std::size_t window_frames,
@@ -35,8 +38,13 @@ class NmpClassifier : public Classifier {
   const TorchModel& model() const { return *model_; }
 
  private:
+  std::vector<c10::IValue> inputsOnCpu(const TrackingGraph& graph) const;
+  std::vector<c10::IValue> inputsOnCuda(const TrackingGraph& graph);
+
   std::unique_ptr<TorchModel> model_;
   NmpModelInfo info_;
+  torch::Tensor host_staging_;    // pinned, bytes
+  torch::Tensor device_staging_;  // on the model's GPU, bytes
 };
 
 }  // namespace ogr3mot

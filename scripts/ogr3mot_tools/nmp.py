@@ -63,17 +63,24 @@ class NmpNetwork(nn.Module):
     iterations: int
     use_velocity: bool
     use_track_nodes: bool
+    use_node_features: bool  # ablation "w/o node features": node inputs zeroed
+    use_edge_features: bool  # ablation "w/o edge features": edge inputs zeroed
     classes: List[str]
+    training_info: str  # JSON: data, rate, commit and settings it was trained with (set by export)
 
     def __init__(self, iterations: int = 4, window_frames: int = 3, use_velocity: bool = True,
-                 use_track_nodes: bool = True) -> None:
+                 use_track_nodes: bool = True, use_node_features: bool = True,
+                 use_edge_features: bool = True) -> None:
         super().__init__()
         self.feature_schema_version = FEATURE_SCHEMA_VERSION
         self.window_frames = window_frames
         self.iterations = iterations
         self.use_velocity = use_velocity
         self.use_track_nodes = use_track_nodes
+        self.use_node_features = use_node_features
+        self.use_edge_features = use_edge_features
         self.classes = list(CLASSES)
+        self.training_info = "{}"
         e = EMBEDDING
         self.norm_detection = Normaliser(DETECTION_DIM)
         self.norm_track = Normaliser(TRACK_DIM)
@@ -107,10 +114,16 @@ class NmpNetwork(nn.Module):
                              ) -> List[Tuple[Tensor, Tensor, Tensor]]:
         """Classifier logits after every iteration (iteration 0 when L = 0), for training."""
         num_detections, num_tracks = detection.size(0), track.size(0)
-        h_d0 = self.encode_detection(self.norm_detection(detection))
-        h_t0 = self.encode_track(self.norm_track(track))
-        h_dd0 = self.encode_detection_edge(self.norm_detection_edge(detection_edge))
-        h_td0 = self.encode_track_edge(self.norm_track_edge(track_edge))
+        detection, track = self.norm_detection(detection), self.norm_track(track)
+        detection_edge, track_edge = self.norm_detection_edge(detection_edge), self.norm_track_edge(track_edge)
+        if not self.use_node_features:
+            detection, track = detection * 0.0, track * 0.0
+        if not self.use_edge_features:
+            detection_edge, track_edge = detection_edge * 0.0, track_edge * 0.0
+        h_d0 = self.encode_detection(detection)
+        h_t0 = self.encode_track(track)
+        h_dd0 = self.encode_detection_edge(detection_edge)
+        h_td0 = self.encode_track_edge(track_edge)
         h_d, h_t, h_dd, h_td = h_d0, h_t0, h_dd0, h_td0
         out: List[Tuple[Tensor, Tensor, Tensor]] = []
         for _ in range(self.iterations):

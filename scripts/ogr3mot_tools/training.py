@@ -1,11 +1,13 @@
 """Training of the NMP network on graphs from the C++ core (ogr3mot_py): batching, the focal loss
 at every iteration, normalisation statistics, export to TorchScript."""
 import argparse
+import csv
 import json
 import random
+import subprocess
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Callable, Dict, List, Sequence
+from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 import torch
@@ -110,15 +112,22 @@ def head_metrics(model: NmpNetwork, graphs: Sequence[Graph], batch_size: int, de
 
 
 def train(model: NmpNetwork, graphs_of_epoch: Callable[[int], List[Graph]], config: TrainingConfig,
-          device: str = "cpu") -> NmpNetwork:
-    """graphs_of_epoch(e) gives the (freshly augmented) graphs of epoch e."""
+          device: str = "cpu", checkpoints: Optional[Path] = None, provenance: Optional[dict] = None) -> NmpNetwork:
+    """graphs_of_epoch(e) gives the (freshly augmented) graphs of epoch e. With a checkpoints
+    folder, every epoch ends with a checkpoint (carrying the provenance, for export) and a
+    training_log.csv row there, and a run that finds a checkpoint resumes after its epoch with
+    the same result as an unbroken run."""
     torch.manual_seed(config.seed)
     random.seed(config.seed)
     first = graphs_of_epoch(0)
     fit_normalisers(model, first)
     model.to(device).train()
     optimiser = torch.optim.Adam(model.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay)
-    for epoch in range(config.epochs):
+    start_epoch = 0
+    if checkpoints is not None and (checkpoints / CHECKPOINT).exists():
+        start_epoch = resume(checkpoints / CHECKPOINT, model, optimiser, config)
+        print(f"resumed from {checkpoints / CHECKPOINT} after epoch {start_epoch}")
+    for epoch in range(start_epoch, config.epochs):
         graphs = first if epoch == 0 else graphs_of_epoch(epoch)
         graphs = [g for g in graphs if len(g["detection_features"]) > 0]
         random.shuffle(graphs)
@@ -138,16 +147,110 @@ def train(model: NmpNetwork, graphs_of_epoch: Callable[[int], List[Graph]], conf
         summary = ", ".join(f"{head} acc {m['accuracy']:.3f} P {m['precision']:.3f} R {m['recall']:.3f}"
                             for head, m in config.head_metrics[-1].items())
         print(f"epoch {epoch + 1}: mean loss {config.history[-1]:.4f} over {len(losses)} batches; {summary}")
+        if checkpoints is not None:
+            save_checkpoint(checkpoints / CHECKPOINT, model, optimiser, config, provenance)
+            write_log(checkpoints / "training_log.csv", config)
     return model.cpu().eval()
 
 
-def export(model: NmpNetwork, path: Path, config: TrainingConfig, extra: dict) -> None:
-    """TorchScript file plus a JSON sidecar describing how it was trained."""
+CHECKPOINT = "checkpoint.pt"
+
+
+def model_arguments(model: NmpNetwork) -> dict:
+    return {"iterations": model.iterations, "window_frames": model.window_frames,
+            "use_velocity": model.use_velocity, "use_track_nodes": model.use_track_nodes,
+            "use_node_features": model.use_node_features, "use_edge_features": model.use_edge_features}
+
+
+def save_checkpoint(path: Path, model: NmpNetwork, optimiser: torch.optim.Optimizer, config: TrainingConfig,
+                    extra: Optional[dict] = None) -> None:
+    """Everything an interrupted run needs to go on, and everything export needs (the model's
+    constructor arguments and weights), so a model trained elsewhere is exported here."""
     path.parent.mkdir(parents=True, exist_ok=True)
+    state = {"model": model.state_dict(), "model_arguments": model_arguments(model),
+             "optimiser": optimiser.state_dict() if optimiser is not None else None,
+             "config": asdict(config), "python_random": random.getstate(), "torch_random": torch.get_rng_state(),
+             "extra": extra or {}}
+    partial = path.with_suffix(".partial")
+    torch.save(state, partial)
+    partial.replace(path)  # a run killed while writing leaves the last good checkpoint
+
+
+def load_checkpoint(path: Path) -> dict:
+    return torch.load(path, map_location="cpu", weights_only=False)
+
+
+def resume(path: Path, model: NmpNetwork, optimiser: torch.optim.Optimizer, config: TrainingConfig) -> int:
+    """Restores a checkpoint of the same run; returns the number of epochs it had done."""
+    state = load_checkpoint(path)
+    if state["model_arguments"] != model_arguments(model):
+        raise SystemExit(f"{path} is of another model ({state['model_arguments']}); use another folder")
+    model.load_state_dict(state["model"])
+    optimiser.load_state_dict(state["optimiser"])
+    config.history[:] = state["config"]["history"]
+    config.head_metrics[:] = state["config"]["head_metrics"]
+    random.setstate(state["python_random"])
+    torch.set_rng_state(state["torch_random"])
+    return len(config.history)
+
+
+def model_from_checkpoint(path: Path) -> Tuple[NmpNetwork, TrainingConfig, dict]:
+    state = load_checkpoint(path)
+    model = NmpNetwork(**state["model_arguments"])
+    model.load_state_dict(state["model"])
+    return model.eval(), TrainingConfig(**state["config"]), state["extra"]
+
+
+def write_log(path: Path, config: TrainingConfig) -> None:
+    """One row per epoch: mean loss and each head's accuracy, precision and recall."""
+    columns = ["epoch", "loss"] + [f"{head}_{m}" for head in HEADS for m in ("accuracy", "precision", "recall")]
+    with path.open("w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(columns)
+        for epoch, (loss, metrics) in enumerate(zip(config.history, config.head_metrics), 1):
+            writer.writerow([epoch, f"{loss:.6f}"] + [f"{metrics[h][m]:.6f}" for h in HEADS
+                                                      for m in ("accuracy", "precision", "recall")])
+
+
+def export(model: NmpNetwork, path: Path, config: TrainingConfig, extra: dict) -> None:
+    """TorchScript file plus a JSON sidecar describing how it was trained; the same description
+    travels inside the model as its training_info attribute."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    info = {**asdict(config), **extra, **model_arguments(model),
+            "feature_schema_version": model.feature_schema_version, "torch_version": torch.__version__}
+    info.setdefault("commit", source_commit())
+    model.training_info = json.dumps({k: v for k, v in info.items() if k not in ("history", "head_metrics")})
     torch.jit.script(model).save(str(path))
-    info = {**asdict(config), **extra, "iterations": model.iterations, "window_frames": model.window_frames,
-            "use_velocity": model.use_velocity, "feature_schema_version": model.feature_schema_version}
     path.with_suffix(".json").write_text(json.dumps(info, indent=2))
+
+
+def source_commit() -> str:
+    """The project's git commit (with '-dirty' for uncommitted changes), or 'unknown'."""
+    root = Path(__file__).resolve().parents[2]
+    try:
+        commit = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True,
+                                check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+    return commit + ("-dirty" if dirty else "")
+
+
+def frame_rate_hz(files: Sequence[Path]) -> float:
+    """Median frame rate of the training sequences (the rate a model is trained at)."""
+    gaps = []
+    for path in files:
+        stamps = [frame["timestamp"] for frame in json.loads(path.read_text())["frames"]]
+        gaps += [b - a for a, b in zip(stamps, stamps[1:]) if b > a]
+    return round(1.0 / float(np.median(gaps)), 3) if gaps else float("nan")
+
+
+def graph_sources(files: Sequence[Path], args: argparse.Namespace) -> dict:
+    """Where a model's graphs came from, for its metadata."""
+    return {"sequences": [f.stem for f in files], "config": str(args.config), "frame_rate_hz": frame_rate_hz(files),
+            "use_velocity": bool(json.loads(files[0].read_text())["detector"]["has_velocity"]),
+            "augmentation": not args.no_augmentation, "commit": source_commit()}
 
 
 def add_graph_arguments(parser: argparse.ArgumentParser) -> None:

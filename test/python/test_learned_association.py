@@ -14,7 +14,8 @@ from conftest import REPO_ROOT, ogr3mot_binary
 from ogr3mot_tools.nmp import NmpNetwork, graph_tensors
 from ogr3mot_tools.sequence import write_sequence
 from ogr3mot_tools.synthetic import SceneConfig, generate_scene
-from ogr3mot_tools.training import TrainingConfig, export, train
+from ogr3mot_tools.graph_shards import FIELDS, load_shard, save_shard
+from ogr3mot_tools.training import TrainingConfig, export, model_from_checkpoint, save_checkpoint, train
 
 CONFIG = REPO_ROOT / "config" / "tracker.yaml"
 
@@ -98,6 +99,42 @@ def test_training_lowers_the_loss_and_the_export_runs_identically_in_cpp(scenes,
         py.NmpClassifier(str(path), "cpu", 4, True)
     with pytest.raises(py.ModelLoadError, match="trained with velocity features, configured without"):
         py.NmpClassifier(str(path), "cpu", 3, False)
+
+
+def test_shards_keep_the_graphs_and_an_interrupted_training_resumes_identically(scenes, tmp_path) -> None:
+    py = bindings()
+    graphs = [g for path in scenes for g in py.generate_graphs(str(path), str(CONFIG))]
+    save_shard(graphs, tmp_path / "epoch-0.npz")
+    loaded = load_shard(tmp_path / "epoch-0.npz")
+    assert len(loaded) == len(graphs)
+    for made, read in zip(graphs, loaded):
+        for name in FIELDS:
+            np.testing.assert_array_equal(np.asarray(made[name]).reshape(-1), read[name].reshape(-1))
+
+    def run(epochs: int, folder: Path):
+        config = TrainingConfig(iterations=1, epochs=epochs, batch_size=8, seed=2)
+        torch.manual_seed(2)
+        return train(NmpNetwork(iterations=1), lambda epoch: loaded, config, checkpoints=folder), config
+
+    straight, straight_config = run(2, tmp_path / "straight")
+    run(1, tmp_path / "broken")  # stops after one epoch
+    resumed, resumed_config = run(2, tmp_path / "broken")
+    assert resumed_config.history == pytest.approx(straight_config.history, abs=1e-6)
+    for (name, a), b in zip(straight.state_dict().items(), resumed.state_dict().values()):
+        torch.testing.assert_close(a, b, msg=name)
+    log = (tmp_path / "broken" / "training_log.csv").read_text().splitlines()
+    assert len(log) == 3 and log[0].startswith("epoch,loss,detection_accuracy")
+
+    # A final checkpoint exports elsewhere to the same model, with its provenance inside.
+    save_checkpoint(tmp_path / "final.pt", resumed, None, resumed_config, {"frame_rate_hz": 2.0})
+    model, config, sources = model_from_checkpoint(tmp_path / "final.pt")
+    export(model, tmp_path / "model.pt", config, sources)
+    info = json.loads(torch.jit.load(str(tmp_path / "model.pt")).training_info)
+    assert info["frame_rate_hz"] == 2.0 and info["iterations"] == 1 and info["commit"]
+    cpp = py.NmpClassifier(str(tmp_path / "model.pt"), "cpu", 3, True)
+    with torch.no_grad():
+        expected = resumed(*graph_tensors(loaded[6]))
+    np.testing.assert_allclose(cpp.classify(loaded[6])["track_edge"], expected[2].numpy(), atol=1e-5, rtol=0)
 
 
 def test_a_torchscript_file_that_is_not_an_nmp_model_is_refused(tmp_path) -> None:

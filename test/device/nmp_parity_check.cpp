@@ -1,0 +1,110 @@
+// The C++ NmpClassifier on CUDA and on the CPU against the Python model's scores for the same
+// graphs (a case file from make_parity_case.py), plus the classifier's time per graph on each
+// device. Exit status 0 only when CUDA was used and every score agrees within 1e-5.
+#include <torch/serialize.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "ogr3mot/nmp_classifier.h"
+
+namespace {
+
+using ogr3mot::GraphScores;
+using ogr3mot::TrackingGraph;
+
+std::vector<torch::Tensor> tensors(const c10::Dict<c10::IValue, c10::IValue>& dict, const std::string& key) {
+  std::vector<torch::Tensor> out;
+  for (const c10::IValue& value : dict.at(key).toListRef()) out.push_back(value.toTensor().contiguous());
+  return out;
+}
+
+template <typename T>
+void fill(std::vector<T>& target, const torch::Tensor& source) {
+  target.assign(source.data_ptr<T>(), source.data_ptr<T>() + source.numel());
+}
+
+double maxDifference(const std::vector<float>& got, const torch::Tensor& expected) {
+  if (static_cast<std::int64_t>(got.size()) != expected.numel()) return 1e9;
+  double worst = 0.0;
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    worst = std::max(worst, static_cast<double>(std::abs(got[k] - expected.data_ptr<float>()[k])));
+  }
+  return worst;
+}
+
+double medianMs(ogr3mot::NmpClassifier& classifier, const std::vector<TrackingGraph>& graphs) {
+  GraphScores scores;
+  std::vector<double> times;
+  for (const TrackingGraph& graph : graphs) {
+    const auto start = std::chrono::steady_clock::now();
+    classifier.classify(graph, scores);  // ends with the copy of the scores to the host
+    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
+  return times[times.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 5) {
+    std::cerr << "usage: nmp_parity_check MODEL.pt CASE.pt WINDOW_FRAMES USE_VELOCITY(0|1)\n";
+    return 2;
+  }
+  std::ifstream file(argv[2], std::ios::binary);
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const auto dict = torch::pickle_load(bytes).toGenericDict();
+  const std::vector<std::string> inputs = {"detection_features", "track_features", "detection_edge_features",
+                                           "track_edge_features", "detection_edge_source", "detection_edge_target",
+                                           "track_edge_track_node", "track_edge_detection"};
+  std::vector<std::vector<torch::Tensor>> columns;
+  for (const std::string& name : inputs) columns.push_back(tensors(dict, name));
+  std::vector<TrackingGraph> graphs(columns[0].size());
+  for (std::size_t g = 0; g < graphs.size(); ++g) {
+    fill(graphs[g].detection_features, columns[0][g]);
+    fill(graphs[g].track_features, columns[1][g]);
+    fill(graphs[g].detection_edge_features, columns[2][g]);
+    fill(graphs[g].track_edge_features, columns[3][g]);
+    fill(graphs[g].detection_edge_source, columns[4][g]);
+    fill(graphs[g].detection_edge_target, columns[5][g]);
+    fill(graphs[g].track_edge_track_node, columns[6][g]);
+    fill(graphs[g].track_edge_detection, columns[7][g]);
+  }
+
+  ogr3mot::StderrLogSink log(ogr3mot::LogLevel::kInfo);
+  const std::size_t window = std::stoul(argv[3]);
+  const bool velocity = std::string(argv[4]) == "1";
+  bool ok = true;
+  for (const auto device : {ogr3mot::ComputeDevice::kCpu, ogr3mot::ComputeDevice::kCuda}) {
+    ogr3mot::NmpClassifier classifier(argv[1], device, window, velocity, log);
+    const bool cuda = classifier.model().onCuda();
+    for (const std::string reference : {"cpu", "cuda"}) {
+      if (!dict.contains(reference + "/detection")) continue;
+      double worst = 0.0;
+      for (const std::string head : {"detection", "detection_edge", "track_edge"}) {
+        const std::vector<torch::Tensor> expected = tensors(dict, reference + "/" + head);
+        for (std::size_t g = 0; g < graphs.size(); ++g) {
+          const GraphScores scores = classifier.classify(graphs[g]);
+          const std::vector<float>& got =
+              head == "detection" ? scores.detection : head == "detection_edge" ? scores.detection_edge
+                                                                                : scores.track_edge;
+          worst = std::max(worst, maxDifference(got, expected[g]));
+        }
+      }
+      std::cout << "C++ NmpClassifier on " << classifier.model().deviceDescription() << " vs Python on "
+                << reference << ": max |diff| = " << worst << " over " << graphs.size() << " graphs\n";
+      if (reference == (cuda ? std::string("cuda") : std::string("cpu"))) ok = ok && worst <= 1e-5;
+    }
+    medianMs(classifier, graphs);  // warm-up pass
+    std::cout << "C++ NmpClassifier on " << classifier.model().deviceDescription()
+              << ": median " << medianMs(classifier, graphs) << " ms per graph (copy in, forward, scores back)\n";
+    if (device == ogr3mot::ComputeDevice::kCuda) ok = ok && cuda;
+  }
+  return ok ? 0 : 1;
+}
