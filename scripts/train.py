@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
-"""Trains the NMP network (stage one, "offline": tracks built from ground-truth associations
-through the Kalman filter) on graphs that the C++ core builds from sequence files, with the
+"""Trains the NMP network on graphs that the C++ core builds from sequence files, with the
 paper's four augmentations redrawn every epoch, and exports it to TorchScript for the C++
 classifier (ogr3mot_track --classifier nmp --model FILE, or the tracker nodelet).
+Stage one ("offline"): tracks built from ground-truth associations through the Kalman filter.
+Stage two (--driver-model, or both stages in one call with --two-stage): the stage-one model
+drives the same C++ tracker over the training data and the model is retrained on the tracks it
+made itself (Sec. 3.3).
 
 Example (KITTI):
   scripts/train.py --sequences /tmp/kitti/sequences --split kitti_train \\
@@ -40,11 +43,24 @@ def main() -> int:
     parser.add_argument("--checkpoints", type=Path, default=None,
                         help="folder for the per-epoch checkpoint and training_log.csv; a run that finds a "
                              "checkpoint there resumes (default: <out>-checkpoints next to --out)")
+    parser.add_argument("--two-stage", action="store_true",
+                        help="train stage one (<out>-stage1.pt), then stage two on the tracks it makes; "
+                             "<out> is the stage-two model")
     parser.add_argument("--no-export", action="store_true",
                         help="write only the final checkpoint (final.pt), to export with "
                              "scripts/export_model.py where the deployment's torch runs")
     args = parser.parse_args()
+    if args.two_stage:
+        if args.shards or args.driver_model or args.no_export:
+            parser.error("--two-stage makes its own graphs and exports both models")
+        stage_one = args.out.with_name(args.out.stem + "-stage1.pt")
+        run_stage(args, stage_one)
+        args.driver_model = stage_one
+    run_stage(args, args.out)
+    return 0
 
+
+def run_stage(args: argparse.Namespace, out: Path) -> None:
     import torch
 
     if args.shards:
@@ -66,14 +82,15 @@ def main() -> int:
     torch.manual_seed(args.seed)
     model = NmpNetwork(iterations=args.iterations, use_velocity=sources["use_velocity"],
                        use_node_features=not args.no_node_features, use_edge_features=not args.no_edge_features)
-    checkpoints = args.checkpoints or args.out.with_name(args.out.stem + "-checkpoints")
+    checkpoints = args.checkpoints or out.with_name(out.stem + "-checkpoints")
+    if args.two_stage:
+        checkpoints = out.with_name(out.stem + "-checkpoints")
     model = train(model, graphs_of_epoch, config, args.device, checkpoints, sources)
     save_checkpoint(checkpoints / "final.pt", model, None, config, sources)
     if not args.no_export:
-        export(model, args.out, config, sources)
-        print(f"wrote {args.out}")
+        export(model, out, config, sources)
+        print(f"wrote {out} (stage {sources.get('stage', 1)})")
     print(f"final checkpoint {checkpoints / 'final.pt'}, log {checkpoints / 'training_log.csv'}")
-    return 0
 
 
 if __name__ == "__main__":

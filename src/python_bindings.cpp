@@ -8,6 +8,7 @@
 #include <string>
 
 #include "ogr3mot/nmp_classifier.h"
+#include "ogr3mot/pipeline_classifier.h"
 #include "ogr3mot/pipeline_config.h"
 #include "ogr3mot/training_graphs.h"
 
@@ -39,6 +40,7 @@ py::dict graphDict(const TrackingGraph& g) {
   d["track_node_track"] = array(g.track_node_track);
   d["track_node_frame"] = array(g.track_node_frame);
   d["track_gt"] = array(g.track_gt);
+  d["track_ids"] = array(g.track_ids);
   d["detection_edge_source"] = array(g.detection_edge_source);
   d["detection_edge_target"] = array(g.detection_edge_target);
   d["detection_edge_features"] = array(g.detection_edge_features, kDetectionEdgeFeatureDim);
@@ -63,17 +65,17 @@ TrackingGraph graphFromDict(const py::dict& d) {
 
 py::list generateGraphs(const std::string& sequence_path, const std::string& config_path,
                         const AugmentationConfig& augmentation, const std::string& model_path,
-                        const std::string& device) {
+                        const std::string& device, const std::string& driver_name) {
   PipelineConfig config = loadPipelineConfig(config_path);
   const Sequence sequence = readSequence(sequence_path);
   if (!sequence.detector_has_velocity) config.tracker.graph.use_velocity = false;
+  config.classifier = model_path.empty() ? driver_name : "nmp";
+  config.model_path = model_path;
+  config.device = device;
   StderrLogSink log(LogLevel::kWarn);
-  std::unique_ptr<NmpClassifier> driver;
-  if (!model_path.empty()) {
-    driver = std::make_unique<NmpClassifier>(model_path, computeDeviceFromName(device),
-                                             config.tracker.window_frames,
-                                             config.tracker.graph.use_velocity, log);
-  }
+  // The oracle drives through the generator's own labels (nullptr): stage one.
+  std::unique_ptr<Classifier> driver;
+  if (config.classifier != "oracle") driver = makePipelineClassifier(config, log);
   std::vector<LabelledGraph> graphs;
   {
     py::gil_scoped_release release;
@@ -115,9 +117,10 @@ PYBIND11_MODULE(ogr3mot_py, m) {
 
   m.def("generate_graphs", &generateGraphs, py::arg("sequence"), py::arg("config"),
         py::arg("augmentation") = AugmentationConfig{}, py::arg("model") = "",
-        py::arg("device") = "cpu",
+        py::arg("device") = "cpu", py::arg("driver") = "oracle",
         "Every graph the tracker builds over a sequence file, with ground-truth labels. Without a "
-        "model the oracle drives the tracker (stage one); with one, the model does (stage two).");
+        "model the driver classifier ('oracle': stage one, or 'heuristic') drives the tracker; "
+        "with one, the model does (stage two: the tracks the model makes itself).");
 
   py::class_<NmpClassifier>(m, "NmpClassifier")
       .def(py::init([](const std::string& path, const std::string& device,

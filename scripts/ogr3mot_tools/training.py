@@ -248,9 +248,13 @@ def frame_rate_hz(files: Sequence[Path]) -> float:
 
 def graph_sources(files: Sequence[Path], args: argparse.Namespace) -> dict:
     """Where a model's graphs came from, for its metadata."""
-    return {"sequences": [f.stem for f in files], "config": str(args.config), "frame_rate_hz": frame_rate_hz(files),
-            "use_velocity": bool(json.loads(files[0].read_text())["detector"]["has_velocity"]),
-            "augmentation": not args.no_augmentation, "commit": source_commit()}
+    sources = {"sequences": [f.stem for f in files], "config": str(args.config), "frame_rate_hz": frame_rate_hz(files),
+               "use_velocity": bool(json.loads(files[0].read_text())["detector"]["has_velocity"]),
+               "augmentation": not args.no_augmentation, "commit": source_commit(), "stage": 1}
+    if args.driver_model:
+        driver = json.loads(torch.jit.load(str(args.driver_model)).training_info)
+        sources.update(stage=2, driver_model=str(args.driver_model), driver_commit=driver.get("commit", "unknown"))
+    return sources
 
 
 def add_graph_arguments(parser: argparse.ArgumentParser) -> None:
@@ -267,6 +271,10 @@ def add_graph_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--drop-track", type=float, default=0.1,
                         help="augmentation: P(a track is left out of a graph, its detections kept)")
     parser.add_argument("--seed", type=int, default=0, help="seed of augmentation, shuffling and weights")
+    parser.add_argument("--driver-model", type=Path, default=None,
+                        help="stage two: this (stage-one) model drives the tracker, so the graphs hold the "
+                             "tracks it makes itself, false-positive and fragmented ones included "
+                             "(default: the oracle drives: stage one)")
 
 
 def training_files(args: argparse.Namespace) -> List[Path]:
@@ -280,7 +288,8 @@ def training_files(args: argparse.Namespace) -> List[Path]:
 
 
 def epoch_graphs(files: Sequence[Path], args: argparse.Namespace, epoch: int) -> List[Graph]:
-    """The stage-one graphs of one epoch, augmented with seeds fixed by (seed, epoch, file)."""
+    """The graphs of one epoch (stage one, or stage two with args.driver_model), augmented with
+    seeds fixed by (seed, epoch, file)."""
     import ogr3mot_py
 
     graphs: List[Graph] = []
@@ -290,5 +299,6 @@ def epoch_graphs(files: Sequence[Path], args: argparse.Namespace, epoch: int) ->
         if not args.no_augmentation:
             augmentation = ogr3mot_py.Augmentation(args.drop_detection, args.position_noise, args.end_object,
                                                    args.drop_track, seed)
-        graphs += ogr3mot_py.generate_graphs(str(path), str(args.config), augmentation)
+        graphs += ogr3mot_py.generate_graphs(str(path), str(args.config), augmentation,
+                                             model=str(args.driver_model or ""))
     return graphs
