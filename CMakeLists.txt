@@ -9,12 +9,13 @@ endif()
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib std_msgs geometry_msgs visualization_msgs diagnostic_updater
-  message_filters std_srvs tf2 tf2_ros tf2_eigen roslib message_generation)
+  message_filters std_srvs tf2 tf2_ros tf2_eigen roslib message_generation cv_bridge sensor_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common kdtree)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 # Debian's libtorch-dev by default; any other libtorch through -DTorch_DIR=<prefix>/share/cmake/Torch.
 find_package(Torch REQUIRED)
 
@@ -34,8 +35,8 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ogr3mot_core ogr3mot_torch
-  CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs visualization_msgs message_runtime
+  LIBRARIES ogr3mot_core ogr3mot_torch ogr3mot_bev
+  CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs sensor_msgs visualization_msgs message_runtime
   DEPENDS EIGEN3 PCL)
 
 # ---- ROS-free core ---------------------------------------------------------------------------
@@ -59,6 +60,7 @@ add_library(ogr3mot_core
   src/tracker.cpp
   src/tracking_graph.cpp
   src/training_graphs.cpp
+  src/tracking_results_reader.cpp
   src/tracking_results_writer.cpp)
 target_include_directories(ogr3mot_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -90,13 +92,25 @@ set_target_properties(ogr3mot_py PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION})
 install(TARGETS ogr3mot_py LIBRARY DESTINATION ${CATKIN_GLOBAL_PYTHON_DESTINATION})
 
-# ---- offline CLI ----------------------------------------------------------------------------
+# ---- bird's-eye views (OpenCV), for the BevImageNodelet and ogr3mot_bev -----------------------
+add_library(ogr3mot_bev src/bev_renderer.cpp)
+target_link_libraries(ogr3mot_bev PUBLIC ogr3mot_core ${OpenCV_LIBS})
+target_include_directories(ogr3mot_bev PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_compile_options(ogr3mot_bev PRIVATE -Wall -Wextra)
+
+# ---- offline CLIs ---------------------------------------------------------------------------
 add_executable(ogr3mot_track src/ogr3mot_track_main.cpp)
 target_link_libraries(ogr3mot_track ogr3mot_torch Threads::Threads)
 target_compile_options(ogr3mot_track PRIVATE -Wall -Wextra)
+add_executable(ogr3mot_bev_tool src/ogr3mot_bev_main.cpp)
+set_target_properties(ogr3mot_bev_tool PROPERTIES OUTPUT_NAME ogr3mot_bev)
+target_link_libraries(ogr3mot_bev_tool ogr3mot_bev)
+target_compile_options(ogr3mot_bev_tool PRIVATE -Wall -Wextra)
 
 # ---- ROS layer ------------------------------------------------------------------------------
 add_library(ogr3mot_nodelets
+  nodelets/bev_image.cpp
+  nodelets/bev_image_nodelet.cpp
   nodelets/detection_filter.cpp
   nodelets/detection_filter_nodelet.cpp
   nodelets/marker_nodelet.cpp
@@ -105,7 +119,7 @@ add_library(ogr3mot_nodelets
   nodelets/tracker_nodelet.cpp
   nodelets/tracker_ros.cpp)
 target_include_directories(ogr3mot_nodelets PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(ogr3mot_nodelets ogr3mot_torch ${catkin_LIBRARIES} Threads::Threads)
+target_link_libraries(ogr3mot_nodelets ogr3mot_torch ogr3mot_bev ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(ogr3mot_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 target_compile_options(ogr3mot_nodelets PRIVATE -Wall -Wextra)
 
@@ -113,7 +127,8 @@ add_executable(ogr3mot_tracker_node nodelets/tracker_node.cpp)
 target_link_libraries(ogr3mot_tracker_node ogr3mot_nodelets)
 
 # ---- install ---------------------------------------------------------------------------------
-install(TARGETS ogr3mot_core ogr3mot_torch ogr3mot_nodelets ogr3mot_track ogr3mot_tracker_node
+install(TARGETS ogr3mot_core ogr3mot_torch ogr3mot_bev ogr3mot_nodelets ogr3mot_track ogr3mot_bev_tool
+  ogr3mot_tracker_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -11,4 +11,8 @@
          base_class_type="nodelet::Nodelet">
     <description>Drops and counts detections unfit for tracking; forwards clean arrays zero-copy.</description>
   </class>
+  <class name="ogr3mot/BevImageNodelet" type="ogr3mot::ros::BevImageNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>Tracks, detections and ground truth to a bird's-eye sensor_msgs/Image.</description>
+  </class>
 </library>

@@ -18,6 +18,9 @@
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>cv_bridge</depend>
+  <depend>libopencv-dev</depend>
   <depend>diagnostic_updater</depend>
   <depend>message_filters</depend>
   <depend>std_srvs</depend>

@@ -144,6 +144,12 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   updater.read("max_time_since_update", tracker.updater.max_time_since_update);
   updater.read("max_candidates_per_frame", tracker.updater.max_candidates_per_frame);
   updater.read("seed", tracker.updater.seed);
+  std::string matching = tracker.updater.matching == Matching::kNaive ? "naive" : "algorithm1";
+  updater.read("matching", matching);
+  if (matching != "algorithm1" && matching != "naive") {
+    updater.fail("'matching' must be 'algorithm1' or 'naive', not '" + matching + "'");
+  }
+  tracker.updater.matching = matching == "naive" ? Matching::kNaive : Matching::kAlgorithm1;
   updater.finish();
 
   Section duplicates = root.child("cross_class_duplicates");

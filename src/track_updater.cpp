@@ -105,9 +105,19 @@ void TrackUpdater::assignDetections(const TrackingGraph& graph, const GraphScore
       ++per_slot[slot];
       candidates_.push_back({edge->node, graph.detection_frame[node], graph.detection_score[node]});
     }
-    const AssignmentChoice& choice = search_.select(candidates_, active_edges_, rng_);
-    TrackAssignment assignment{records_[t].id, choice.nodes, choice.quality, false};
-    for (const std::int64_t node : choice.nodes) {
+    TrackAssignment assignment{records_[t].id, {}, 0, false};
+    if (config_.matching == Matching::kNaive) {
+      // Candidates are in descending track-edge probability: the first newest-frame one wins.
+      const auto newest = std::find_if(candidates_.begin(), candidates_.end(), [&](const AssignmentCandidate& c) {
+        return c.frame_slot == newest_slot;
+      });
+      if (newest != candidates_.end()) assignment.nodes = {newest->node};
+    } else {
+      const AssignmentChoice& choice = search_.select(candidates_, active_edges_, rng_);
+      assignment.nodes = choice.nodes;
+      assignment.quality = choice.quality;
+    }
+    for (const std::int64_t node : assignment.nodes) {
       used_[static_cast<std::size_t>(node)] = true;  // Algorithm 1, line 23
       if (graph.detection_frame[static_cast<std::size_t>(node)] != newest_slot) continue;
       const DetectionRef& ref = graph.detection_refs[static_cast<std::size_t>(node)];

@@ -13,7 +13,13 @@
 
 namespace ogr3mot {
 
+// How a track picks its detections. kAlgorithm1: the paper's greedy update over detection and
+// track edges of the whole window. kNaive: the ablation "naive matching" (Table 3): only the
+// track edges of the newest frame, each track taking its most probable one.
+enum class Matching { kAlgorithm1, kNaive };
+
 struct TrackUpdaterConfig {
+  Matching matching = Matching::kAlgorithm1;
   // Sec. 3.2: elements with probability >= 0.5 are active.
   float node_threshold = 0.5F;
   float edge_threshold = 0.5F;

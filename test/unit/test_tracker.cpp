@@ -95,6 +95,23 @@ TEST(Tracker, ConfirmedTrackIsUpdatedThroughAlgorithmOne) {
   EXPECT_NEAR(tracker.tracks()[0].velocity.x(), 2.0, 0.2);
 }
 
+TEST(Tracker, NaiveMatchingUsesOnlyTheNewestFramesTrackEdges) {
+  TrackerConfig config = config2Hz();
+  config.updater.matching = Matching::kNaive;
+  SilentSink sink;
+  Tracker tracker(config, std::make_unique<OracleClassifier>(), sink);
+  for (int k = 0; k < 6; ++k) {
+    tracker.step(makeFrame(0.5 * k, {car(1.0 * k, 0.0, 1), car(20.0, 1.0 * k, 2)}));
+  }
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  for (const TrackAssignment& assignment : tracker.updater().lastAssignments()) {
+    ASSERT_EQ(assignment.nodes.size(), 1u);  // Algorithm 1 took all three frames (test above)
+    EXPECT_TRUE(assignment.updated);
+    EXPECT_EQ(assignment.quality, 0);
+  }
+  for (const Track& track : tracker.tracks()) EXPECT_EQ(track.hits, 6u);
+}
+
 TEST(Tracker, OlderTracksChooseFirst) {
   SilentSink sink;
   Tracker tracker(config2Hz(), std::make_unique<AllActiveClassifier>(), sink);
