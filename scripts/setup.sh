@@ -40,6 +40,7 @@ apt_packages=(
   libdiagnostic-updater-dev python3-dynamic-reconfigure
   libvisualization-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-srvs-dev
   libtorch-dev python3-torch pybind11-dev python3-pybind11
+  libopenblas0-pthread  # else Debian's torch multiplies with the reference BLAS (measured 3x slower)
   nlohmann-json3-dev libyaml-cpp-dev
   xvfb xauth imagemagick
 )

@@ -119,6 +119,7 @@ def train(model: NmpNetwork, graphs_of_epoch: Callable[[int], List[Graph]], conf
     the same result as an unbroken run."""
     torch.manual_seed(config.seed)
     random.seed(config.seed)
+    torch.set_flush_denormal(True)  # denormals slow CPU training about tenfold (see export)
     first = graphs_of_epoch(0)
     fit_normalisers(model, first)
     model.to(device).train()
@@ -214,8 +215,12 @@ def write_log(path: Path, config: TrainingConfig) -> None:
 
 def export(model: NmpNetwork, path: Path, config: TrainingConfig, extra: dict) -> None:
     """TorchScript file plus a JSON sidecar describing how it was trained; the same description
-    travels inside the model as its training_info attribute."""
+    travels inside the model as its training_info attribute. Denormal weights (weight decay
+    leaves many) are set to zero: on CPUs they slow every matrix product about tenfold."""
     path.parent.mkdir(parents=True, exist_ok=True)
+    with torch.no_grad():
+        for parameter in model.parameters():
+            parameter[parameter.abs() < torch.finfo(torch.float32).tiny] = 0.0
     info = {**asdict(config), **extra, **model_arguments(model),
             "feature_schema_version": model.feature_schema_version, "torch_version": torch.__version__}
     info.setdefault("commit", source_commit())
