@@ -17,7 +17,7 @@ graph:
   gate_track_edges: true             # our addition: classes.*.track_edge_gate
 
 updater:
-  matching: algorithm1          # algorithm1 (paper) | naive (ablation: newest-frame track edges only)
+  matching: algorithm1          # algorithm1 (paper) | naive (ablation: newest-frame track edges) | mpn (baseline)
   node_threshold: 0.5           # paper: active at >= 0.5
   edge_threshold: 0.5
   max_time_since_update: 1.5    # termination (paper: 3 steps at 2 Hz = 1.5 s)

@@ -99,6 +99,7 @@ void GraphBuilder::addTrackNodes(const FrameWindow& window, const std::vector<Tr
     const TrackRecord& track = tracks[t];
     graph.track_ids.push_back(track.id);
     graph.track_gt.push_back(track.gtIdentity());
+    if (!config_.use_track_nodes) continue;
     for (std::size_t slot = 0; slot <= newest; ++slot) {
       const Box3D* box = nullptr;
       if (slot == newest) {

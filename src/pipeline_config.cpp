@@ -1,5 +1,6 @@
 #include "ogr3mot/pipeline_config.h"
 
+#include <map>
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -144,12 +145,17 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   updater.read("max_time_since_update", tracker.updater.max_time_since_update);
   updater.read("max_candidates_per_frame", tracker.updater.max_candidates_per_frame);
   updater.read("seed", tracker.updater.seed);
-  std::string matching = tracker.updater.matching == Matching::kNaive ? "naive" : "algorithm1";
-  updater.read("matching", matching);
-  if (matching != "algorithm1" && matching != "naive") {
-    updater.fail("'matching' must be 'algorithm1' or 'naive', not '" + matching + "'");
+  const std::map<std::string, Matching> matchings = {
+      {"algorithm1", Matching::kAlgorithm1}, {"naive", Matching::kNaive}, {"mpn", Matching::kDetectionEdges}};
+  std::string matching;
+  for (const auto& [name, value] : matchings) {
+    if (value == tracker.updater.matching) matching = name;
   }
-  tracker.updater.matching = matching == "naive" ? Matching::kNaive : Matching::kAlgorithm1;
+  updater.read("matching", matching);
+  if (!matchings.count(matching)) {
+    updater.fail("'matching' must be 'algorithm1', 'naive' or 'mpn', not '" + matching + "'");
+  }
+  tracker.updater.matching = matchings.at(matching);
   updater.finish();
 
   Section duplicates = root.child("cross_class_duplicates");

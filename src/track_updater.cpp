@@ -90,6 +90,10 @@ void TrackUpdater::assignDetections(const TrackingGraph& graph, const GraphScore
   });
 
   assignments_.clear();
+  if (config_.matching == Matching::kDetectionEdges) {
+    assignByDetectionEdges(graph, scores, window, order);
+    return;
+  }
   std::vector<std::size_t> per_slot(static_cast<std::size_t>(graph.num_frames));
   for (const std::size_t t : order) {
     candidates_.clear();
@@ -121,13 +125,63 @@ void TrackUpdater::assignDetections(const TrackingGraph& graph, const GraphScore
       used_[static_cast<std::size_t>(node)] = true;  // Algorithm 1, line 23
       if (graph.detection_frame[static_cast<std::size_t>(node)] != newest_slot) continue;
       const DetectionRef& ref = graph.detection_refs[static_cast<std::size_t>(node)];
-      const Detection& detection = window.detection(ref.frame_sequence, ref.index);
-      bank_.update(t, detection);
-      TrackRecord& record = records_[t];
-      ++record.hits;
-      record.last_update_time = now;
-      record.detection_score_sum += detection.score;
-      record.addGtVote(detection.gt_instance_id.value_or(-1));
+      updateTrack(t, window.detection(ref.frame_sequence, ref.index), ref, now);
+      assignment.updated = true;
+    }
+    assignments_.push_back(std::move(assignment));
+  }
+}
+
+void TrackUpdater::updateTrack(std::size_t track, const Detection& detection, const DetectionRef& ref,
+                               double now) {
+  bank_.update(track, detection);
+  TrackRecord& record = records_[track];
+  ++record.hits;
+  record.last_update_time = now;
+  record.detection_score_sum += detection.score;
+  record.addGtVote(detection.gt_instance_id.value_or(-1));
+  record.matched.push_back(ref);
+}
+
+void TrackUpdater::assignByDetectionEdges(const TrackingGraph& graph, const GraphScores& scores,
+                                          const FrameWindow& window, const std::vector<std::size_t>& order) {
+  const double now = window.newest().timestamp;
+  const std::vector<std::int64_t> starts = slotStarts(graph);
+  const auto newest_slot = static_cast<std::size_t>(graph.num_frames - 1);
+  // Node of a detection of the window: nodes are ordered by frame slot, then detection index.
+  const auto node_of = [&](const DetectionRef& ref) -> std::int64_t {
+    for (std::size_t slot = 0; slot < window.size(); ++slot) {
+      if (window.at(slot).sequence == ref.frame_sequence) return starts[slot] + ref.index;
+    }
+    return -1;
+  };
+  std::vector<std::int64_t> track_nodes;
+  for (const std::size_t t : order) {
+    track_nodes.clear();
+    for (const DetectionRef& ref : records_[t].matched) {
+      const std::int64_t node = node_of(ref);
+      if (node >= 0) track_nodes.push_back(node);
+    }
+    // The active newest detection joined to most of the track's detections; then the highest score.
+    std::int64_t best = -1;
+    int best_quality = 0;
+    for (std::int64_t node = starts[newest_slot]; node < starts[newest_slot + 1]; ++node) {
+      const auto n = static_cast<std::size_t>(node);
+      if (used_[n] || scores.detection[n] < config_.node_threshold) continue;
+      int quality = 0;
+      for (const std::int64_t earlier : track_nodes) quality += active_edges_.contains(earlier, node) ? 1 : 0;
+      if (quality == 0) continue;
+      if (quality > best_quality || (quality == best_quality && graph.detection_score[n] > graph.detection_score[best])) {
+        best = node;
+        best_quality = quality;
+      }
+    }
+    TrackAssignment assignment{records_[t].id, {}, best_quality, false};
+    if (best >= 0) {
+      used_[static_cast<std::size_t>(best)] = true;
+      const DetectionRef& ref = graph.detection_refs[static_cast<std::size_t>(best)];
+      updateTrack(t, window.detection(ref.frame_sequence, ref.index), ref, now);
+      assignment.nodes = {best};
       assignment.updated = true;
     }
     assignments_.push_back(std::move(assignment));
@@ -185,9 +239,7 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
       used_[static_cast<std::size_t>(preliminary_nodes[r])] = true;
       const DetectionRef& earlier = graph.detection_refs[preliminary_nodes[r]];
       const DetectionRef& newest = graph.detection_refs[best];
-      addTrack(window.detection(newest.frame_sequence, newest.index),
-               window.detection(earlier.frame_sequence, earlier.index), previous_frame.timestamp,
-               previous_frame.sequence, now);
+      addTrack(window, newest, earlier, previous_frame.timestamp, now);
     }
   }
 
@@ -198,8 +250,10 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
   }
 }
 
-void TrackUpdater::addTrack(const Detection& newest, const Detection& earlier,
-                            double earlier_time, std::int64_t earlier_sequence, double now) {
+void TrackUpdater::addTrack(const FrameWindow& window, const DetectionRef& newest_ref,
+                            const DetectionRef& earlier_ref, double earlier_time, double now) {
+  const Detection& newest = window.detection(newest_ref.frame_sequence, newest_ref.index);
+  const Detection& earlier = window.detection(earlier_ref.frame_sequence, earlier_ref.index);
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   if (newest.has_velocity && config_.kalman.measure_velocity) {
     velocity.head<2>() = newest.velocity;
@@ -214,7 +268,8 @@ void TrackUpdater::addTrack(const Detection& newest, const Detection& earlier,
   record.last_update_time = now;
   record.hits = 2;
   record.detection_score_sum = earlier.score + newest.score;
-  record.history.push_back({earlier_sequence, earlier.box});
+  record.history.push_back({earlier_ref.frame_sequence, earlier.box});
+  record.matched = {earlier_ref, newest_ref};
   record.predicted = newest.box;
   record.addGtVote(earlier.gt_instance_id.value_or(-1));
   record.addGtVote(newest.gt_instance_id.value_or(-1));
@@ -240,6 +295,12 @@ void TrackUpdater::recordPosteriors(const FrameWindow& window) {
     std::vector<BoxAtFrame>& history = records_[i].history;
     history.push_back({sequence, boxOf(bank_.state(i).mean)});
     if (history.size() > keep) history.erase(history.begin(), history.end() - keep);
+    std::vector<DetectionRef>& matched = records_[i].matched;
+    matched.erase(std::remove_if(matched.begin(), matched.end(),
+                                 [&](const DetectionRef& ref) {
+                                   return ref.frame_sequence + static_cast<std::int64_t>(keep) <= sequence;
+                                 }),
+                  matched.end());
   }
 }
 

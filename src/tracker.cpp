@@ -14,8 +14,16 @@ double secondsSince(Clock::time_point start) {
 constexpr double kUpdatedEpsilon = 1e-6;
 }  // namespace
 
+namespace {
+// The MPN baseline's graph has no track nodes: its matching needs none, and none are built.
+TrackerConfig consistent(TrackerConfig config) {
+  if (config.updater.matching == Matching::kDetectionEdges) config.graph.use_track_nodes = false;
+  return config;
+}
+}  // namespace
+
 Tracker::Tracker(TrackerConfig config, std::unique_ptr<Classifier> classifier, LogSink& log)
-    : config_(std::move(config)),
+    : config_(consistent(std::move(config))),
       classifier_(std::move(classifier)),
       log_(log),
       validator_(config_.validator),

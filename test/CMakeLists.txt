@@ -40,3 +40,7 @@ add_dependencies(test_detection_filter_ros ${PROJECT_NAME}_generate_messages_cpp
 add_rostest_gtest(test_tracker_pipeline_ros ros/tracker_pipeline.test ros/test_tracker_pipeline.cpp)
 target_link_libraries(test_tracker_pipeline_ros ${catkin_LIBRARIES})
 add_dependencies(test_tracker_pipeline_ros ${PROJECT_NAME}_generate_messages_cpp ogr3mot_nodelets)
+
+# The shipped regression bag through the whole nodelet pipeline (heuristic and learned classifier).
+add_rostest(ros/bag_regression_heuristic.test DEPENDENCIES ogr3mot_nodelets)
+add_rostest(ros/bag_regression_nmp.test DEPENDENCIES ogr3mot_nodelets)

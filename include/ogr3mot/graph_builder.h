@@ -32,6 +32,9 @@ struct GraphBuilderConfig {
   // Our additions to the paper, both on by default (nuScenes forbids class changes):
   bool track_edges_same_class_only = true;
   bool gate_track_edges = true;
+  // false: the MPN baseline (Sec. 4.2): no track nodes and no track edges; the graph still
+  // lists its tracks (track_ids, track_gt) for the updater and the labels.
+  bool use_track_nodes = true;
 };
 
 // Builds the tracking graph of Sec. 3.1 from the frame window and the active tracks. Detection

@@ -6,6 +6,7 @@
 
 #include "ogr3mot/box.h"
 #include "ogr3mot/object_class.h"
+#include "ogr3mot/tracking_graph.h"
 
 namespace ogr3mot {
 
@@ -28,6 +29,8 @@ struct TrackRecord {
   std::vector<BoxAtFrame> history;
   // The Kalman prediction at the newest frame: the newest track node.
   Box3D predicted;
+  // Its matched detections in frames still in the window (the MPN baseline's track).
+  std::vector<DetectionRef> matched;
   // (ground-truth id, matched detections with that id).
   std::vector<std::pair<std::int64_t, std::uint32_t>> gt_votes;
 

@@ -15,8 +15,10 @@ namespace ogr3mot {
 
 // How a track picks its detections. kAlgorithm1: the paper's greedy update over detection and
 // track edges of the whole window. kNaive: the ablation "naive matching" (Table 3): only the
-// track edges of the newest frame, each track taking its most probable one.
-enum class Matching { kAlgorithm1, kNaive };
+// track edges of the newest frame, each track taking its most probable one. kDetectionEdges: the
+// MPN baseline (Sec. 4.2), a graph without track nodes: a track is the sequence of its matched
+// detections and takes the newest-frame detection with the most active detection edges to them.
+enum class Matching { kAlgorithm1, kNaive, kDetectionEdges };
 
 struct TrackUpdaterConfig {
   Matching matching = Matching::kAlgorithm1;
@@ -71,12 +73,15 @@ class TrackUpdater {
  private:
   void assignDetections(const TrackingGraph& graph, const GraphScores& scores,
                         const FrameWindow& window);
+  void assignByDetectionEdges(const TrackingGraph& graph, const GraphScores& scores,
+                              const FrameWindow& window, const std::vector<std::size_t>& order);
+  void updateTrack(std::size_t track, const Detection& detection, const DetectionRef& ref, double now);
   void initialiseTracks(const TrackingGraph& graph, const GraphScores& scores,
                         const FrameWindow& window);
   void terminateTracks(double now);
   void recordPosteriors(const FrameWindow& window);
-  void addTrack(const Detection& newest, const Detection& earlier, double earlier_time,
-                std::int64_t earlier_sequence, double now);
+  void addTrack(const FrameWindow& window, const DetectionRef& newest, const DetectionRef& earlier,
+                double earlier_time, double now);
 
   TrackUpdaterConfig config_;
   KalmanBank bank_;

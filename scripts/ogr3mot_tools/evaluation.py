@@ -81,6 +81,8 @@ def evaluate_tracking(results: Path, dataroot: Path, version: str, split: str,
     from nuscenes.eval.tracking.evaluate import TrackingEval
 
     output_dir.mkdir(parents=True, exist_ok=True)
+    if not any(json.loads(Path(results).read_text())["results"].values()):
+        return no_tracks_metrics(results, split, version)
     config = config_factory("tracking_nips_2019")
     sink = contextlib.nullcontext() if verbose else contextlib.redirect_stdout(io.StringIO())
     with sink:
@@ -103,6 +105,14 @@ def evaluate_tracking(results: Path, dataroot: Path, version: str, split: str,
     overall["idf1"] = float(np.mean(list(extra["idf1"].values()))) if extra["idf1"] else None
     return {"overall": overall, "per_class": per_class, "split": split, "version": version,
             "results": str(results)}
+
+
+def no_tracks_metrics(results: Path, split: str, version: str) -> dict[str, Any]:
+    """A submission without a single box (the devkit crashes on it): what a tracker that
+    reports nothing scores, AMOTP at the devkit's worst value (2 m)."""
+    overall = {"amota": 0.0, "amotp": 2.0, "mota": 0.0, "ids": 0, "frag": 0, "hota": 0.0, "idf1": 0.0}
+    return {"overall": overall, "per_class": {}, "split": split, "version": version, "results": str(results),
+            "note": "no tracks at all"}
 
 
 def markdown_table(metrics: dict[str, Any]) -> str:

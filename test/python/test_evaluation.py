@@ -45,6 +45,15 @@ def test_ground_truth_as_tracks_is_perfect(dataset, tmp_path) -> None:
     assert list(metrics["per_class"]) == ["car"]
 
 
+def test_results_without_any_box_score_zero_instead_of_crashing_the_devkit(dataset, tmp_path) -> None:
+    root, scenes = dataset
+    results = tmp_path / "empty.json"
+    write_results(results, [(frame.sample_token, []) for scene in scenes for frame in scene.frames])
+    metrics = evaluate_tracking(results, root, VERSION, "tiny_val", tmp_path / "eval")
+    assert metrics["overall"]["amota"] == 0.0 and metrics["overall"]["mota"] == 0.0
+    assert metrics["note"] == "no tracks at all"
+
+
 def test_injected_id_switches_are_counted(dataset, tmp_path) -> None:
     root, scenes = dataset
 

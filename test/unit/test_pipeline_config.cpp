@@ -85,6 +85,6 @@ TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
   const std::string loop = write("loop.yaml", "extends: loop.yaml\n");
   EXPECT_NE(errorOf(loop).find("cycle"), std::string::npos);
   const std::string matching = write("matching.yaml", "updater:\n  matching: hungarian\n");
-  EXPECT_NE(errorOf(matching).find("'matching' must be 'algorithm1' or 'naive', not 'hungarian'"),
+  EXPECT_NE(errorOf(matching).find("'matching' must be 'algorithm1', 'naive' or 'mpn', not 'hungarian'"),
             std::string::npos);
 }

@@ -112,6 +112,26 @@ TEST(Tracker, NaiveMatchingUsesOnlyTheNewestFramesTrackEdges) {
   for (const Track& track : tracker.tracks()) EXPECT_EQ(track.hits, 6u);
 }
 
+TEST(Tracker, MpnBaselineTracksThroughDetectionEdgesWithoutTrackNodes) {
+  TrackerConfig config = config2Hz();
+  config.updater.matching = Matching::kDetectionEdges;
+  SilentSink sink;
+  Tracker tracker(config, std::make_unique<OracleClassifier>(), sink);
+  for (int k = 0; k < 6; ++k) {
+    tracker.step(makeFrame(0.5 * k, {car(1.0 * k, 0.0, 1), car(1.0 * k + 3.0, 0.0, 2)}));
+    EXPECT_EQ(tracker.lastGraph().numTrackNodes(), 0u);
+    EXPECT_EQ(tracker.lastGraph().numTrackEdges(), 0u);
+  }
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  for (const Track& track : tracker.tracks()) EXPECT_EQ(track.hits, 6u);
+  for (const TrackAssignment& assignment : tracker.updater().lastAssignments()) {
+    EXPECT_TRUE(assignment.updated);
+    EXPECT_EQ(assignment.quality, 2);  // active edges to the track's detections of both earlier frames
+  }
+  // Each track kept its own object (the two cars are 3 m apart, closer than the edge gate).
+  for (const TrackRecord& record : tracker.updater().tracks()) EXPECT_EQ(record.gt_votes.size(), 1u);
+}
+
 TEST(Tracker, OlderTracksChooseFirst) {
   SilentSink sink;
   Tracker tracker(config2Hz(), std::make_unique<AllActiveClassifier>(), sink);
