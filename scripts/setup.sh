@@ -3,7 +3,8 @@
 #   1. Debian's own ROS 1 (Noetic-era), PCL, Eigen, OpenCV, GoogleTest, libtorch (CPU) via apt;
 #   2. a Python venv (.venv, --system-site-packages so it sees rospy, rosbag and Debian's torch)
 #      with the pinned training/evaluation tools.
-# Usage: scripts/setup.sh [--no-apt] [--no-venv]
+# Usage: scripts/setup.sh [--no-apt] [--no-venv] [--with-rviz]
+#   --with-rviz also installs RViz (for launch/demo.launch rviz:=true and scripts/rviz_screenshot.sh)
 # Environment: OGR3MOT_VENV (default: <repo>/.venv).
 set -euo pipefail
 
@@ -11,12 +12,14 @@ repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 venv_dir="${OGR3MOT_VENV:-${repo_root}/.venv}"
 do_apt=1
 do_venv=1
+with_rviz=0
 for arg in "$@"; do
   case "$arg" in
     --no-apt) do_apt=0 ;;
     --no-venv) do_venv=0 ;;
+    --with-rviz) with_rviz=1 ;;
     -h | --help)
-      sed -n '2,8p' "${BASH_SOURCE[0]}"
+      sed -n '2,9p' "${BASH_SOURCE[0]}"
       exit 0
       ;;
     *)
@@ -44,6 +47,7 @@ apt_packages=(
   nlohmann-json3-dev libyaml-cpp-dev
   xvfb xauth imagemagick
 )
+[ "$with_rviz" -eq 1 ] && apt_packages+=(rviz)
 
 # Python tools for training and evaluation (pinned: the devkit is tested with these).
 pip_packages=(

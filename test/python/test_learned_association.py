@@ -137,6 +137,32 @@ def test_shards_keep_the_graphs_and_an_interrupted_training_resumes_identically(
     np.testing.assert_allclose(cpp.classify(loaded[6])["track_edge"], expected[2].numpy(), atol=1e-5, rtol=0)
 
 
+SHIPPED_MODELS = sorted((REPO_ROOT / "models").glob("*.pt"))
+
+
+def test_the_two_default_models_are_shipped_with_their_metadata() -> None:
+    assert {"kitti.pt", "synthetic.pt"} <= {m.name for m in SHIPPED_MODELS}
+    for model in SHIPPED_MODELS:
+        info = json.loads(model.with_suffix(".json").read_text())
+        assert info["frame_rate_hz"] > 0 and info["sequences"] and info["commit"] and info["stage"] in (1, 2)
+
+
+@pytest.mark.parametrize("model", SHIPPED_MODELS, ids=lambda path: path.name)
+def test_every_committed_model_loads_and_runs_in_cpp_as_in_python(model, scenes) -> None:
+    py = bindings()
+    info = json.loads(model.with_suffix(".json").read_text())
+    graphs = py.generate_graphs(str(scenes[1]), str(REPO_ROOT / info["config"]))
+    cpp = py.NmpClassifier(str(model), "cpu", info["window_frames"], info["use_velocity"])
+    python_model = torch.jit.load(str(model)).eval()
+    for g in graphs[4:8]:
+        with torch.no_grad():
+            expected = [x.numpy() for x in python_model(*graph_tensors(g))]
+        got = cpp.classify(g)
+        for name, reference in zip(("detection", "detection_edge", "track_edge"), expected):
+            assert len(got[name]) == len(reference) and np.all((0.0 <= got[name]) & (got[name] <= 1.0))
+            np.testing.assert_allclose(got[name], reference, atol=1e-5, rtol=0)
+
+
 def test_a_torchscript_file_that_is_not_an_nmp_model_is_refused(tmp_path) -> None:
     py = bindings()
     path = tmp_path / "other.pt"
