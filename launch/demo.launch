@@ -2,7 +2,7 @@
   <!-- The full pipeline of launch/tracker.launch plus the bird's-eye image (all nodelets in one
        manager, zero-copy), fed by scripts/track_bag.py (or rosbag play) with a bag of
        scripts/make_bag.py: /tf map <- base_link, /detections, /ground_truth. -->
-  <arg name="config" default="$(find ogr3mot)/config/tracker.yaml"/>
+  <arg name="config" default="$(find ogr3mot)/config/synthetic_nmp.yaml" doc="the default model's settings"/>
   <arg name="classifier" default="nmp" doc="heuristic | nmp"/>
   <arg name="model" default="$(find ogr3mot)/models/synthetic.pt" doc="TorchScript model for nmp"/>
   <arg name="device" default="cuda" doc="cuda | cpu (cuda falls back to cpu without a GPU)"/>

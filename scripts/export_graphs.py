@@ -26,7 +26,7 @@ def main() -> int:
     args = parser.parse_args()
     files = training_files(args)
     args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / "meta.json").write_text(json.dumps({**graph_sources(files, args), "epochs": args.epochs}, indent=2))
+    (args.out / "meta.json").write_text(json.dumps({**graph_sources(files, args), "shards": args.epochs}, indent=2))
     for epoch in tqdm(range(args.epochs), desc="exporting shards"):
         graphs = epoch_graphs(files, args, epoch)
         save_shard(graphs, args.out / f"epoch-{epoch}.npz")

@@ -18,7 +18,9 @@ out="${OGR3MOT_DEMO_OUT:-/tmp/ogr3mot_demo-$(id -u)}"
 device="${OGR3MOT_DEVICE:-cuda}"
 classifier="nmp"
 if [ "${1:-}" = "--classifier" ]; then classifier="${2:?--classifier needs a value}"; fi
-config="${repo_root}/config/tracker_synthetic.yaml"
+# The model's own settings (config/synthetic_nmp.yaml), or the plain synthetic config without it.
+config="${repo_root}/config/synthetic_nmp.yaml"
+[ "$classifier" = "nmp" ] || config="${repo_root}/config/tracker_synthetic.yaml"
 model="${repo_root}/models/synthetic.pt"
 
 workspace="$("${repo_root}/scripts/build_workspace.sh" | tail -n 1)"

@@ -29,7 +29,7 @@ export DISPLAY="$display" LIBGL_ALWAYS_SOFTWARE=1 ROS_MASTER_URI="http://localho
 roscore -p "$port" >"${scratch}/roscore.log" 2>&1 &
 pids+=($!)
 roslaunch ogr3mot demo.launch rviz:=true classifier:="${OGR3MOT_CLASSIFIER:-nmp}" device:=cpu \
-  config:="${repo_root}/config/tracker_synthetic.yaml" >"${scratch}/pipeline.log" 2>&1 &
+  config:="${repo_root}/config/synthetic_nmp.yaml" >"${scratch}/pipeline.log" 2>&1 &
 pids+=($!)
 sleep 5  # RViz opens its window
 python3 "${repo_root}/scripts/track_bag.py" --bag "${repo_root}/data/demo/demo.bag" >/dev/null

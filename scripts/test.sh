@@ -44,6 +44,9 @@ OGR3MOT_DEVEL="${workspace}/devel" "${venv_dir}/bin/python" -m pytest -q -p no:c
 
 # Every GoogleTest source must have produced a result file (a crashed or unbuilt test counts).
 expected=(--expect pytest --expect rostest-test_ros_detection_filter --expect rosunit-detection_filter_ros)
+for variant in nmp heuristic; do
+  expected+=(--expect "rostest-test_ros_bag_regression_${variant}" --expect "rosunit-bag_regression_${variant}")
+done
 for source in "${repo_root}"/test/unit/test_*.cpp; do
   expected+=(--expect "gtest-$(basename "$source" .cpp)")
 done

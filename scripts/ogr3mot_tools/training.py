@@ -221,7 +221,7 @@ def export(model: NmpNetwork, path: Path, config: TrainingConfig, extra: dict) -
     with torch.no_grad():
         for parameter in model.parameters():
             parameter[parameter.abs() < torch.finfo(torch.float32).tiny] = 0.0
-    info = {**asdict(config), **extra, **model_arguments(model),
+    info = {**extra, **asdict(config), **model_arguments(model),
             "feature_schema_version": model.feature_schema_version, "torch_version": torch.__version__}
     info.setdefault("commit", source_commit())
     model.training_info = json.dumps({k: v for k, v in info.items() if k not in ("history", "head_metrics")})
