@@ -46,7 +46,9 @@ def main() -> int:
                         help="low-score false positives per generated frame (raw detector output has many)")
     parser.add_argument("--scenes", type=int, default=3, help="generated scenes (40 frames at 2 Hz each)")
     parser.add_argument("--config", type=Path, default=REPO / "config" / "tracker.yaml")
-    parser.add_argument("--classifier", default="heuristic", help="heuristic | oracle")
+    parser.add_argument("--classifier", default="heuristic", help="heuristic | oracle | nmp")
+    parser.add_argument("--model", type=Path, default=None, help="TorchScript model for nmp")
+    parser.add_argument("--device", default="cpu", help="cpu | cuda for nmp")
     parser.add_argument("--binary", type=Path, default=None, help="ogr3mot_track (default: test workspace)")
     parser.add_argument("--repeat", type=int, default=5,
                         help="runs over the same data; the table shows each stage's median")
@@ -73,8 +75,11 @@ def main() -> int:
             detections += sum(len(f.detections) for f in sequence.frames)
         timing_path = Path(tmp) / "timing.json"
         runs = []
+        model = ["--model", str(args.model), "--device", args.device] if args.classifier == "nmp" else []
+        if args.classifier == "nmp" and args.model is None:
+            parser.error("--classifier nmp needs --model")
         for _ in range(args.repeat):
-            subprocess.run([str(binary), "--config", str(args.config), "--classifier", args.classifier,
+            subprocess.run([str(binary), "--config", str(args.config), "--classifier", args.classifier, *model,
                             "--jobs", "1", "--quiet", "--output", str(Path(tmp) / "results.json"),
                             "--timing", str(timing_path), *map(str, files)], check=True, stderr=subprocess.DEVNULL)
             runs.append(json.loads(timing_path.read_text()))

@@ -38,9 +38,8 @@ export ROS_MASTER_URI="http://localhost:${port}" ROS_HOME="${out}/ros" ROS_LOG_D
 pids=()
 cleanup() { for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done; wait 2>/dev/null || true; }
 trap cleanup EXIT
-roscore -p "$port" >"${out}/roscore.log" 2>&1 &
-pids+=($!)
-roslaunch ogr3mot demo.launch config:="$config" classifier:="$classifier" model:="$model" device:="$device" \
+# roslaunch starts the master itself (a separate roscore would race it for the port).
+roslaunch -p "$port" ogr3mot demo.launch config:="$config" classifier:="$classifier" model:="$model" device:="$device" \
   >"${out}/pipeline.log" 2>&1 &
 pids+=($!)
 python3 "${repo_root}/scripts/track_bag.py" --bag "${repo_root}/data/demo/demo.bag" --bev-image "${out}/bev.png" \

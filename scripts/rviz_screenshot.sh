@@ -26,9 +26,8 @@ Xvfb "$display" -screen 0 1280x900x24 -nolisten tcp >"${scratch}/xvfb.log" 2>&1 
 pids+=($!)
 port="$(python3 -c 'import socket; s = socket.socket(); s.bind(("", 0)); print(s.getsockname()[1])')"
 export DISPLAY="$display" LIBGL_ALWAYS_SOFTWARE=1 ROS_MASTER_URI="http://localhost:${port}" ROS_HOME="${scratch}/ros"
-roscore -p "$port" >"${scratch}/roscore.log" 2>&1 &
-pids+=($!)
-roslaunch ogr3mot demo.launch rviz:=true classifier:="${OGR3MOT_CLASSIFIER:-nmp}" device:=cpu \
+# roslaunch starts the master itself (a separate roscore would race it for the port).
+roslaunch -p "$port" ogr3mot demo.launch rviz:=true classifier:="${OGR3MOT_CLASSIFIER:-nmp}" device:=cpu \
   config:="${repo_root}/config/synthetic_nmp.yaml" >"${scratch}/pipeline.log" 2>&1 &
 pids+=($!)
 sleep 5  # RViz opens its window
