@@ -102,9 +102,11 @@ target_compile_options(ogr3mot_bev PRIVATE -Wall -Wextra)
 add_executable(ogr3mot_track src/ogr3mot_track_main.cpp)
 target_link_libraries(ogr3mot_track ogr3mot_torch Threads::Threads)
 target_compile_options(ogr3mot_track PRIVATE -Wall -Wextra)
+target_include_directories(ogr3mot_track PRIVATE src)
 add_executable(ogr3mot_bev_tool src/ogr3mot_bev_main.cpp)
 set_target_properties(ogr3mot_bev_tool PROPERTIES OUTPUT_NAME ogr3mot_bev)
 target_link_libraries(ogr3mot_bev_tool ogr3mot_bev)
+target_include_directories(ogr3mot_bev_tool PRIVATE src)
 target_compile_options(ogr3mot_bev_tool PRIVATE -Wall -Wextra)
 
 # ---- ROS layer ------------------------------------------------------------------------------

@@ -8,12 +8,8 @@ set -euo pipefail
 
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 venv_python="${OGR3MOT_VENV:-${repo_root}/.venv}/bin/python"
-workspace="$("${repo_root}/scripts/build_workspace.sh" | tail -n 1)"
-export PATH=/usr/bin:/bin:$PATH
-set +u
-# shellcheck disable=SC1091
-source "${workspace}/devel/setup.bash"
-set -u
+# shellcheck source=scripts/workspace_env.sh
+source "${repo_root}/scripts/workspace_env.sh"
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
 

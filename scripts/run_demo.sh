@@ -23,13 +23,9 @@ config="${repo_root}/config/synthetic_nmp.yaml"
 [ "$classifier" = "nmp" ] || config="${repo_root}/config/tracker_synthetic.yaml"
 model="${repo_root}/models/synthetic.pt"
 
-workspace="$("${repo_root}/scripts/build_workspace.sh" | tail -n 1)"
+# shellcheck source=scripts/workspace_env.sh
+source "${repo_root}/scripts/workspace_env.sh"
 mkdir -p "$out"
-export PATH=/usr/bin:/bin:$PATH
-set +u
-# shellcheck disable=SC1091
-source "${workspace}/devel/setup.bash"
-set -u
 
 echo "[demo] 1/2 nodelet pipeline on data/demo/demo.bag (classifier: ${classifier})"
 # A private master on a free port, so a running ROS system is not disturbed.
@@ -42,6 +38,7 @@ trap cleanup EXIT
 roslaunch -p "$port" ogr3mot demo.launch config:="$config" classifier:="$classifier" model:="$model" device:="$device" \
   >"${out}/pipeline.log" 2>&1 &
 pids+=($!)
+for _ in $(seq 60); do rosnode list >/dev/null 2>&1 && break; sleep 0.5; done  # the master is up
 python3 "${repo_root}/scripts/track_bag.py" --bag "${repo_root}/data/demo/demo.bag" --bev-image "${out}/bev.png" \
   --json "${out}/pipeline_metrics.json"
 cleanup

@@ -10,12 +10,8 @@ out="$(realpath -m "${1:-${repo_root}/docs/images/rviz.png}")"
 for tool in rviz Xvfb import; do
   command -v "$tool" >/dev/null || { echo "rviz_screenshot: '$tool' missing: run scripts/setup.sh --with-rviz" >&2; exit 1; }
 done
-workspace="$("${repo_root}/scripts/build_workspace.sh" | tail -n 1)"
-export PATH=/usr/bin:/bin:$PATH
-set +u
-# shellcheck disable=SC1091
-source "${workspace}/devel/setup.bash"
-set -u
+# shellcheck source=scripts/workspace_env.sh
+source "${repo_root}/scripts/workspace_env.sh"
 scratch="$(mktemp -d)"
 pids=()
 cleanup() { for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done; wait 2>/dev/null || true; rm -rf "$scratch"; }
@@ -30,6 +26,7 @@ export DISPLAY="$display" LIBGL_ALWAYS_SOFTWARE=1 ROS_MASTER_URI="http://localho
 roslaunch -p "$port" ogr3mot demo.launch rviz:=true classifier:="${OGR3MOT_CLASSIFIER:-nmp}" device:=cpu \
   config:="${repo_root}/config/synthetic_nmp.yaml" >"${scratch}/pipeline.log" 2>&1 &
 pids+=($!)
+for _ in $(seq 60); do rosnode list >/dev/null 2>&1 && break; sleep 0.5; done  # the master is up
 sleep 5  # RViz opens its window
 python3 "${repo_root}/scripts/track_bag.py" --bag "${repo_root}/data/demo/demo.bag" >/dev/null
 sleep 3  # the last markers are drawn

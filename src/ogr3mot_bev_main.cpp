@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cli/command_line.h"
 #include "ogr3mot/bev_renderer.h"
 #include "ogr3mot/sequence_io.h"
 #include "ogr3mot/tracking_results_reader.h"
@@ -38,44 +39,33 @@ struct Options {
   bool ground_truth = true;
 };
 
-[[noreturn]] void usageError(const std::string& message) {
-  std::cerr << "ogr3mot_bev: " << message << "\n\n" << kUsage;
-  std::exit(2);
-}
-
 Options parseOptions(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usageError(arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    } else if (arg == "--sequence") {
-      o.sequence = value();
+  cli::CommandLine line("ogr3mot_bev", kUsage, argc, argv);
+  while (line.next()) {
+    const std::string& arg = line.arg();
+    if (arg == "--sequence") {
+      o.sequence = line.value();
     } else if (arg == "--results") {
-      o.results = value();
+      o.results = line.value();
     } else if (arg == "--output") {
-      o.output = value();
+      o.output = line.value();
     } else if (arg == "--frame") {
-      o.frame = std::stol(value());
+      o.frame = static_cast<long>(line.number());
     } else if (arg == "--size") {
-      o.size = std::stoi(value());
+      o.size = static_cast<int>(line.number());
     } else if (arg == "--range") {
-      o.range = std::stod(value());
+      o.range = line.number();
     } else if (arg == "--fps") {
-      o.fps = std::stod(value());
+      o.fps = line.number();
     } else if (arg == "--no-ground-truth") {
       o.ground_truth = false;
     } else {
-      usageError("unknown option " + arg);
+      line.fail("unknown option " + arg);
     }
   }
-  if (o.sequence.empty() || o.output.empty()) usageError("--sequence and --output are required");
-  if (o.size < 64 || o.range <= 0.0) usageError("--size must be >= 64 and --range positive");
+  if (o.sequence.empty() || o.output.empty()) line.fail("--sequence and --output are required");
+  if (o.size < 64 || o.range <= 0.0) line.fail("--size must be >= 64 and --range positive");
   return o;
 }
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "cli/command_line.h"
 #include "ogr3mot/pipeline_classifier.h"
 #include "ogr3mot/pipeline_config.h"
 #include "ogr3mot/sequence_io.h"
@@ -50,49 +51,38 @@ struct Options {
   std::vector<std::string> inputs;
 };
 
-[[noreturn]] void usageError(const std::string& message) {
-  std::cerr << "ogr3mot_track: " << message << "\n\n" << kUsage;
-  std::exit(2);
-}
-
 Options parseOptions(int argc, char** argv) {
   Options options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usageError(arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    } else if (arg == "--config") {
-      options.config = value();
+  cli::CommandLine line("ogr3mot_track", kUsage, argc, argv);
+  while (line.next()) {
+    const std::string& arg = line.arg();
+    if (arg == "--config") {
+      options.config = line.value();
     } else if (arg == "--output") {
-      options.output = value();
+      options.output = line.value();
     } else if (arg == "--classifier") {
-      options.classifier = value();
+      options.classifier = line.value();
     } else if (arg == "--model") {
-      options.model = value();
+      options.model = line.value();
     } else if (arg == "--device") {
-      options.device = value();
+      options.device = line.value();
     } else if (arg == "--timing") {
-      options.timing = value();
+      options.timing = line.value();
     } else if (arg == "--jobs") {
-      const int jobs = std::atoi(value().c_str());
-      if (jobs < 1) usageError("--jobs must be a positive number");
+      const double jobs = line.number();
+      if (jobs < 1) line.fail("--jobs must be a positive number");
       options.jobs = static_cast<unsigned>(jobs);
     } else if (arg == "--quiet") {
       options.quiet = true;
     } else if (!arg.empty() && arg[0] == '-') {
-      usageError("unknown option " + arg);
+      line.fail("unknown option " + arg);
     } else {
       options.inputs.push_back(arg);
     }
   }
-  if (options.config.empty()) usageError("--config is required");
-  if (options.output.empty()) usageError("--output is required");
-  if (options.inputs.empty()) usageError("no input sequence files");
+  if (options.config.empty()) line.fail("--config is required");
+  if (options.output.empty()) line.fail("--output is required");
+  if (options.inputs.empty()) line.fail("no input sequence files");
   return options;
 }
 
