@@ -49,7 +49,7 @@ BevBox boxOf(const ogr3mot::Track3D& track) {
   box.box.width = track.size.y;
   box.box.height = track.size.z;
   const auto& q = track.pose.orientation;
-  box.box.yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  box.box.yaw = yawOfQuaternion(q.w, q.x, q.y, q.z);
   box.object_class = classFromName(track.label).value_or(ObjectClass::kCar);
   return box;
 }
@@ -95,9 +95,10 @@ BevFrame BevImage::frameFor(const ogr3mot::Track3DArray& tracks) {
 }
 
 void BevImage::onTracks(const ogr3mot::Track3DArray::ConstPtr& tracks) {
-  const BevFrame frame = frameFor(*tracks);
-  if (image_publisher_.getNumSubscribers() == 0) return;  // trails advanced, drawing skipped
-  image_publisher_.publish(cv_bridge::CvImage(tracks->header, "bgr8", renderer_.render(frame)).toImageMsg());
+  // Nobody looks: no tf lookups, conversions or drawing (trails start afresh for a new viewer).
+  if (image_publisher_.getNumSubscribers() == 0) return;
+  image_publisher_.publish(
+      cv_bridge::CvImage(tracks->header, "bgr8", renderer_.render(frameFor(*tracks))).toImageMsg());
 }
 
 }  // namespace ogr3mot::ros

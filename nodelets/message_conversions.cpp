@@ -4,12 +4,6 @@
 
 namespace ogr3mot::ros {
 
-namespace {
-double yawOf(const Eigen::Quaterniond& q) {
-  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-}
-}  // namespace
-
 ConvertedDetection toCoreDetection(const ogr3mot::Detection3D& message,
                                    const Eigen::Isometry3d& fixed_from_sensor) {
   const std::optional<ObjectClass> object_class = classFromName(message.label);
@@ -23,7 +17,8 @@ ConvertedDetection toCoreDetection(const ogr3mot::Detection3D& message,
   detection.box.width = message.size.y;
   detection.box.height = message.size.z;
   // A NaN orientation gives a NaN yaw, which the validator rejects.
-  detection.box.yaw = yawOf(sensor_rotation * Eigen::Quaterniond(o.w, o.x, o.y, o.z));
+  const Eigen::Quaterniond q = sensor_rotation * Eigen::Quaterniond(o.w, o.x, o.y, o.z);
+  detection.box.yaw = yawOfQuaternion(q.w(), q.x(), q.y(), q.z());
   detection.has_velocity = message.has_velocity;
   const Eigen::Vector3d velocity =
       fixed_from_sensor.linear() *

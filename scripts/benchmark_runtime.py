@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import platform
 import statistics
 import subprocess
@@ -23,6 +22,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from ogr3mot_tools.sequence import read_sequence, write_sequence  # noqa: E402
 from ogr3mot_tools.synthetic import DetectorModel, SceneConfig, generate_scene  # noqa: E402
+from ogr3mot_tools.workspace import workspace_binary  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -54,8 +54,7 @@ def main() -> int:
                         help="runs over the same data; the table shows each stage's median")
     parser.add_argument("--json", type=Path, default=None, help="also write the numbers as JSON")
     args = parser.parse_args()
-    binary = args.binary or Path(os.environ.get("OGR3MOT_WS", f"/tmp/ogr3mot_ws-{os.getuid()}")) / \
-        "devel/lib/ogr3mot/ogr3mot_track"
+    binary = args.binary or workspace_binary("ogr3mot_track")
 
     with tempfile.TemporaryDirectory() as tmp:
         files = list(args.sequences)

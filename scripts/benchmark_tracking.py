@@ -24,6 +24,7 @@ from ogr3mot_tools.baselines import BASELINES  # noqa: E402
 from ogr3mot_tools.evaluation import COUNT_METRICS, evaluate_tracking, write_report  # noqa: E402
 from ogr3mot_tools.results import result_box, write_results  # noqa: E402
 from ogr3mot_tools.sequence import read_sequence  # noqa: E402
+from ogr3mot_tools.workspace import workspace_binary  # noqa: E402
 
 OGR3MOT_CLASSIFIERS = ("heuristic", "oracle", "nmp")
 COLUMNS = ("amota", "amotp", "mota", "ids", "frag", "hota", "idf1")
@@ -108,11 +109,7 @@ def main() -> int:
 
     scenes = args.scenes.split(",") if args.scenes else None
     files = scene_files(args.sequences, scenes, args.dataroot, args.version, args.split)
-    binary = args.binary
-    if binary is None:
-        import os
-
-        binary = Path(os.environ.get("OGR3MOT_WS", f"/tmp/ogr3mot_ws-{os.getuid()}")) / "devel/lib/ogr3mot/ogr3mot_track"
+    binary = args.binary or workspace_binary("ogr3mot_track")
     args.out.mkdir(parents=True, exist_ok=True)
 
     timings: dict[str, float] = {}

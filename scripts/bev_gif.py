@@ -6,11 +6,13 @@ For PNG or MP4, call ogr3mot_bev itself.
 Example: scripts/bev_gif.py --sequence data/demo/sequences/synth-0042.json \\
     --results /tmp/ogr3mot_demo-0/results.json --out /tmp/demo.gif"""
 import argparse
-import os
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from ogr3mot_tools.workspace import workspace_binary  # noqa: E402
 
 
 def main() -> int:
@@ -24,8 +26,7 @@ def main() -> int:
     args = parser.parse_args()
     from PIL import Image
 
-    binary = args.binary or Path(os.environ.get("OGR3MOT_WS", f"/tmp/ogr3mot_ws-{os.getuid()}")) / \
-        "devel/lib/ogr3mot/ogr3mot_bev"
+    binary = args.binary or workspace_binary("ogr3mot_bev")
     with tempfile.TemporaryDirectory() as folder:
         command = [str(binary), "--sequence", str(args.sequence), "--output", folder, "--size", str(args.size)]
         if args.results:

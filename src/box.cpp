@@ -11,4 +11,8 @@ double wrapAngle(double angle) {
   return wrapped - M_PI;
 }
 
+double yawOfQuaternion(double w, double x, double y, double z) {
+  return std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+}
+
 }  // namespace ogr3mot

@@ -155,23 +155,42 @@ void TrackUpdater::assignByDetectionEdges(const TrackingGraph& graph, const Grap
     }
     return -1;
   };
-  std::vector<std::int64_t> track_nodes;
+  // Active detection edges into the newest frame, by source: a track looks up only its own.
+  newest_partners_.clear();
+  for (std::size_t e = 0; e < graph.numDetectionEdges(); ++e) {
+    const std::int64_t target = graph.detection_edge_target[e];
+    if (scores.detection_edge[e] < config_.edge_threshold || target < starts[newest_slot]) continue;
+    newest_partners_.emplace_back(graph.detection_edge_source[e], target);
+  }
+  std::sort(newest_partners_.begin(), newest_partners_.end());
   for (const std::size_t t : order) {
-    track_nodes.clear();
+    std::vector<std::pair<std::int64_t, int>>& votes = mpn_votes_;
+    votes.clear();
     for (const DetectionRef& ref : records_[t].matched) {
-      const std::int64_t node = node_of(ref);
-      if (node >= 0) track_nodes.push_back(node);
+      const std::int64_t earlier = node_of(ref);
+      if (earlier < 0) continue;
+      const auto first = std::lower_bound(newest_partners_.begin(), newest_partners_.end(),
+                                          std::make_pair(earlier, std::int64_t{-1}));
+      for (auto edge = first; edge != newest_partners_.end() && edge->first == earlier; ++edge) {
+        const auto vote = std::find_if(votes.begin(), votes.end(), [&](const auto& v) { return v.first == edge->second; });
+        if (vote == votes.end()) {
+          votes.emplace_back(edge->second, 1);
+        } else {
+          ++vote->second;
+        }
+      }
     }
-    // The active newest detection joined to most of the track's detections; then the highest score.
+    // The active newest detection joined to most of the track's detections; then the highest
+    // score, then the first node.
     std::int64_t best = -1;
     int best_quality = 0;
-    for (std::int64_t node = starts[newest_slot]; node < starts[newest_slot + 1]; ++node) {
+    for (const auto& [node, quality] : votes) {
       const auto n = static_cast<std::size_t>(node);
       if (used_[n] || scores.detection[n] < config_.node_threshold) continue;
-      int quality = 0;
-      for (const std::int64_t earlier : track_nodes) quality += active_edges_.contains(earlier, node) ? 1 : 0;
-      if (quality == 0) continue;
-      if (quality > best_quality || (quality == best_quality && graph.detection_score[n] > graph.detection_score[best])) {
+      const bool tie = best >= 0 && quality == best_quality;
+      const double score = graph.detection_score[n];
+      if (quality > best_quality || (tie && (score > graph.detection_score[best] ||
+                                             (score == graph.detection_score[best] && node < best)))) {
         best = node;
         best_quality = quality;
       }

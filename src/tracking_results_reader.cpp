@@ -2,7 +2,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cmath>
 #include <fstream>
 
 namespace ogr3mot {
@@ -54,9 +53,7 @@ std::unordered_map<std::string, std::vector<Track>> readTrackingResults(const st
         track.box.width = s.at(0).get<double>();
         track.box.length = s.at(1).get<double>();
         track.box.height = s.at(2).get<double>();
-        // Yaw of the quaternion (w, x, y, z) about z.
-        const double w = r.at(0), x = r.at(1), y = r.at(2), z = r.at(3);
-        track.box.yaw = std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+        track.box.yaw = yawOfQuaternion(r.at(0), r.at(1), r.at(2), r.at(3));
         track.id = ids.of(b.at("tracking_id").get<std::string>());
         const std::string name = b.at("tracking_name").get<std::string>();
         const std::optional<ObjectClass> object_class = classFromName(name);

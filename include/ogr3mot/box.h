@@ -17,4 +17,8 @@ struct Box3D {
 // Wraps an angle into [-pi, pi).
 double wrapAngle(double angle);
 
+// The heading about z of a rotation given as a quaternion (w, x, y, z): the yaw of messages and
+// of nuScenes boxes.
+double yawOfQuaternion(double w, double x, double y, double z);
+
 }  // namespace ogr3mot

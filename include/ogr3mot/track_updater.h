@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "ogr3mot/assignment_search.h"
@@ -96,6 +97,8 @@ class TrackUpdater {
   std::vector<bool> used_;
   std::vector<TrackAssignment> assignments_;
   std::vector<AssignmentCandidate> candidates_;
+  std::vector<std::pair<std::int64_t, std::int64_t>> newest_partners_;  // MPN: (source, newest target)
+  std::vector<std::pair<std::int64_t, int>> mpn_votes_;                  // MPN: (newest node, edges)
   std::size_t last_terminated_ = 0;
   std::size_t last_initialised_ = 0;
 };

@@ -120,16 +120,17 @@ def train(model: NmpNetwork, graphs_of_epoch: Callable[[int], List[Graph]], conf
     torch.manual_seed(config.seed)
     random.seed(config.seed)
     torch.set_flush_denormal(True)  # denormals slow CPU training about tenfold (see export)
-    first = graphs_of_epoch(0)
-    fit_normalisers(model, first)
     model.to(device).train()
     optimiser = torch.optim.Adam(model.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay)
-    start_epoch = 0
+    start_epoch, first = 0, None
     if checkpoints is not None and (checkpoints / CHECKPOINT).exists():
-        start_epoch = resume(checkpoints / CHECKPOINT, model, optimiser, config)
+        start_epoch = resume(checkpoints / CHECKPOINT, model, optimiser, config)  # normalisers included
         print(f"resumed from {checkpoints / CHECKPOINT} after epoch {start_epoch}")
+    else:
+        first = graphs_of_epoch(0)
+        fit_normalisers(model, first)
     for epoch in range(start_epoch, config.epochs):
-        graphs = first if epoch == 0 else graphs_of_epoch(epoch)
+        graphs = first if epoch == 0 and first is not None else graphs_of_epoch(epoch)
         graphs = [g for g in graphs if len(g["detection_features"]) > 0]
         random.shuffle(graphs)
         losses = []
