@@ -11,7 +11,7 @@ find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib std_msgs geometry_msgs visualization_msgs diagnostic_updater
   message_filters std_srvs tf2 tf2_ros tf2_eigen roslib message_generation cv_bridge sensor_msgs)
 find_package(Eigen3 REQUIRED)
-find_package(PCL REQUIRED COMPONENTS common kdtree)
+find_package(PCL REQUIRED COMPONENTS common kdtree search)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
@@ -46,6 +46,7 @@ add_library(ogr3mot_core
   src/classifier_factory.cpp
   src/detection_validator.cpp
   src/duplicate_suppressor.cpp
+  src/frame_index.cpp
   src/frame_window.cpp
   src/graph_builder.cpp
   src/heuristic_classifier.cpp

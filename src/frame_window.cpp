@@ -1,8 +1,13 @@
 #include "ogr3mot/frame_window.h"
 
+#include <atomic>
 #include <stdexcept>
 
 namespace ogr3mot {
+
+namespace {
+std::atomic<std::uint64_t> next_frame_uid{1};
+}  // namespace
 
 FrameWindow::FrameWindow(std::size_t capacity) : frames_(capacity) {
   if (capacity == 0) throw std::invalid_argument("FrameWindow needs room for at least one frame");
@@ -19,6 +24,7 @@ void FrameWindow::push(std::int64_t sequence, const Frame& frame) {
   }
   WindowFrame& slot = frames_[target];
   slot.sequence = sequence;
+  slot.uid = next_frame_uid.fetch_add(1, std::memory_order_relaxed);
   slot.timestamp = frame.timestamp;
   slot.ego_position = frame.ego_pose.translation();
   slot.detections.assign(frame.detections.begin(), frame.detections.end());

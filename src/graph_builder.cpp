@@ -1,7 +1,5 @@
 #include "ogr3mot/graph_builder.h"
 
-#include <pcl/kdtree/impl/kdtree_flann.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,26 +8,37 @@ namespace ogr3mot {
 
 namespace {
 
+Eigen::Vector3d sizeOf(const Box3D& box) { return {box.width, box.length, box.height}; }
+
+void writePosition(const Eigen::Vector3d& position, const Eigen::Vector3d& center, float* f) {
+  for (int k = 0; k < 3; ++k) f[k] = static_cast<float>(position(k) - center(k));
+}
+
+// Detection edge features of Sec. 3.1 (layout in tracking_graph.h), from a to the later b.
+void appendDetectionEdgeFeatures(const Detection& a, const Detection& b, double dt,
+                                 bool use_velocity, std::vector<float>& features) {
+  const Eigen::Vector3d dp = b.box.center - a.box.center;
+  const Eigen::Vector2d va = use_velocity && a.has_velocity ? a.velocity : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d vb = use_velocity && b.has_velocity ? b.velocity : Eigen::Vector2d::Zero();
+  const Eigen::Vector3d ds = sizeOf(b.box) - sizeOf(a.box);
+  const Eigen::Vector2d forward = dp.head<2>() - va * dt;
+  const Eigen::Vector2d backward = -dp.head<2>() + vb * dt;
+  features.insert(features.end(),
+                  {static_cast<float>(dt), static_cast<float>(dp.x()), static_cast<float>(dp.y()),
+                   static_cast<float>(dp.z()), static_cast<float>(ds.x()),
+                   static_cast<float>(ds.y()), static_cast<float>(ds.z()),
+                   static_cast<float>(forward.x()), static_cast<float>(forward.y()),
+                   static_cast<float>(backward.x()), static_cast<float>(backward.y())});
+}
+
 void appendOneHot(std::vector<float>& features, ObjectClass object_class) {
   for (std::size_t c = 0; c < kNumObjectClasses; ++c) {
     features.push_back(c == classIndex(object_class) ? 1.0F : 0.0F);
   }
 }
 
-void appendBox(std::vector<float>& features, const Box3D& box, const Eigen::Vector3d& center) {
-  const Eigen::Vector3d position = box.center - center;
-  features.insert(features.end(), {static_cast<float>(position.x()),
-                                   static_cast<float>(position.y()),
-                                   static_cast<float>(position.z()),
-                                   static_cast<float>(box.width), static_cast<float>(box.length),
-                                   static_cast<float>(box.height)});
-}
-
-Eigen::Vector3d sizeOf(const Box3D& box) { return {box.width, box.length, box.height}; }
-
-float planarDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return static_cast<float>((a - b).head<2>().norm());
-}
+// No index subset: every point of a query cloud is searched.
+const pcl::Indices kAllPoints;
 
 }  // namespace
 
@@ -44,48 +53,64 @@ void GraphBuilder::build(const FrameWindow& window, const std::vector<TrackRecor
                          TrackingGraph& graph) {
   graph.clear();
   graph.num_frames = static_cast<int>(window.size());
+  indexWindow(window);
   addDetectionNodes(window, graph);
   addTrackNodes(window, tracks, graph);
-  indexDetections(window.size());
-  addDetectionEdges(graph);
+  addDetectionEdges(window, graph);
+  searchTrackEdges(window.size());
   addTrackEdges(graph);
+}
+
+void GraphBuilder::indexWindow(const FrameWindow& window) {
+  slot_index_.clear();
+  for (std::size_t slot = 0; slot < window.size(); ++slot) {
+    slot_index_.push_back(&indexOf(window.at(slot), window));
+  }
+}
+
+FrameIndex& GraphBuilder::indexOf(const WindowFrame& frame, const FrameWindow& window) {
+  for (FrameIndex& index : frame_indices_) {
+    if (index.uid() == frame.uid) return index;
+  }
+  // Reuse the index of a frame that has left the window, or add one.
+  const auto in_window = [&window](std::uint64_t uid) {
+    for (std::size_t slot = 0; slot < window.size(); ++slot) {
+      if (window.at(slot).uid == uid) return true;
+    }
+    return false;
+  };
+  auto spare = std::find_if(frame_indices_.begin(), frame_indices_.end(),
+                            [&](const FrameIndex& index) { return !in_window(index.uid()); });
+  FrameIndex& index = spare != frame_indices_.end() ? *spare : frame_indices_.emplace_back();
+  index.reset(frame, config_.use_velocity);
+  return index;
 }
 
 void GraphBuilder::addDetectionNodes(const FrameWindow& window, TrackingGraph& graph) {
   node_detection_.clear();
-  node_time_.clear();
-  frame_of_node_.clear();
+  slot_first_node_.clear();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (std::size_t slot = 0; slot < window.size(); ++slot) {
     const WindowFrame& frame = window.at(slot);
+    slot_first_node_.push_back(static_cast<std::int64_t>(node_detection_.size()));
     for (std::size_t i = 0; i < frame.detections.size(); ++i) {
       const Detection& detection = frame.detections[i];
       node_detection_.push_back(&detection);
-      node_time_.push_back(frame.timestamp);
-      frame_of_node_.push_back(static_cast<std::int64_t>(slot));
       sum += detection.box.center;
       graph.detection_frame.push_back(static_cast<std::int64_t>(slot));
       graph.detection_refs.push_back({frame.sequence, static_cast<std::int32_t>(i)});
       graph.detection_score.push_back(detection.score);
       graph.detection_gt.push_back(detection.gt_instance_id.value_or(-1));
     }
+    const std::vector<float>& rows = slot_index_[slot]->nodeFeatures();
+    graph.detection_features.insert(graph.detection_features.end(), rows.begin(), rows.end());
   }
   // Sec. 3.1: positions are given in a frame centred at the mean of all detections in the graph.
   center_ = node_detection_.empty() ? Eigen::Vector3d::Zero()
                                     : Eigen::Vector3d(sum / node_detection_.size());
   for (std::size_t node = 0; node < node_detection_.size(); ++node) {
-    const Detection& detection = *node_detection_[node];
-    const WindowFrame& frame = window.at(static_cast<std::size_t>(graph.detection_frame[node]));
-    std::vector<float>& f = graph.detection_features;
-    appendBox(f, detection.box, center_);
-    const bool velocity = config_.use_velocity && detection.has_velocity;
-    f.push_back(velocity ? static_cast<float>(detection.velocity.x()) : 0.0F);
-    f.push_back(velocity ? static_cast<float>(detection.velocity.y()) : 0.0F);
-    f.push_back(static_cast<float>(std::sin(detection.box.yaw)));
-    f.push_back(static_cast<float>(std::cos(detection.box.yaw)));
-    appendOneHot(f, detection.object_class);
-    f.push_back(static_cast<float>(detection.score));
-    f.push_back(planarDistance(detection.box.center, frame.ego_position));
+    writePosition(node_detection_[node]->box.center, center_,
+                  graph.detection_features.data() + node * kDetectionFeatureDim);
   }
 }
 
@@ -93,6 +118,11 @@ void GraphBuilder::addTrackNodes(const FrameWindow& window, const std::vector<Tr
                                  TrackingGraph& graph) {
   track_node_box_.clear();
   track_node_class_.clear();
+  track_node_row_.clear();
+  if (track_groups_.size() < window.size() * kNumObjectClasses) {
+    track_groups_.resize(window.size() * kNumObjectClasses);
+  }
+  for (TrackNodeGroup& group : track_groups_) group.points.clear();
   if (window.empty()) return;
   const std::size_t newest = window.size() - 1;
   for (std::size_t t = 0; t < tracks.size(); ++t) {
@@ -115,124 +145,115 @@ void GraphBuilder::addTrackNodes(const FrameWindow& window, const std::vector<Tr
       graph.track_node_frame.push_back(static_cast<std::int64_t>(slot));
       track_node_box_.push_back(*box);
       track_node_class_.push_back(track.object_class);
-      appendBox(graph.track_features, *box, center_);
-      graph.track_features.push_back(static_cast<float>(std::sin(box->yaw)));
-      graph.track_features.push_back(static_cast<float>(std::cos(box->yaw)));
-      appendOneHot(graph.track_features, track.object_class);
+      pcl::PointCloud<pcl::PointXYZ>& group = groupOf(classIndex(track.object_class), slot).points;
+      track_node_row_.push_back(group.size());
+      group.push_back(FrameIndex::bevPoint(box->center));
+      std::vector<float>& f = graph.track_features;
+      f.resize(f.size() + 3);
+      writePosition(box->center, center_, f.data() + f.size() - 3);
+      f.insert(f.end(), {static_cast<float>(box->width), static_cast<float>(box->length),
+                         static_cast<float>(box->height), static_cast<float>(std::sin(box->yaw)),
+                         static_cast<float>(std::cos(box->yaw))});
+      appendOneHot(f, track.object_class);
     }
   }
 }
 
-namespace {
-template <typename Index>
-void resetIndices(std::vector<Index>& indices, std::size_t size) {
-  if (indices.size() < size) indices.resize(size);
-  for (Index& index : indices) {
-    if (!index.cloud) index.cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    index.cloud->clear();
-    index.node_of_point.clear();
-  }
-}
-}  // namespace
-
-void GraphBuilder::indexDetections(std::size_t num_slots) {
-  resetIndices(class_index_, num_slots * kNumObjectClasses);
-  resetIndices(later_index_, num_slots * kNumObjectClasses);
-  for (std::size_t node = 0; node < node_detection_.size(); ++node) {
-    const Detection& detection = *node_detection_[node];
-    // Bird's-eye search: the gate is a planar speed limit.
-    const pcl::PointXYZ point(static_cast<float>(detection.box.center.x()),
-                              static_cast<float>(detection.box.center.y()), 0.0F);
-    const std::size_t c = classIndex(detection.object_class);
-    const auto slot = static_cast<std::size_t>(frame_of_node_[node]);
-    ClassIndex& index = indexOf(c, slot);
-    index.cloud->push_back(point);
-    index.node_of_point.push_back(static_cast<std::int64_t>(node));
-    for (std::size_t from = 1; from <= slot && from + 1 < num_slots; ++from) {
-      ClassIndex& later = laterIndexOf(c, from);
-      later.cloud->push_back(point);
-      later.node_of_point.push_back(static_cast<std::int64_t>(node));
-    }
-  }
-  for (std::size_t slot = 0; slot < num_slots; ++slot) {
-    for (std::size_t c = 0; c < kNumObjectClasses; ++c) {
-      ClassIndex& index = indexOf(c, slot);
-      if (!index.cloud->empty()) index.tree.setInputCloud(index.cloud);
-      ClassIndex& later = laterIndexOf(c, slot);
-      if (!later.cloud->empty()) later.tree.setInputCloud(later.cloud);
+// Edges between every pair of slots, the newer slot outer: all but the pairs with the newest
+// frame were searched when an earlier graph was built.
+void GraphBuilder::addDetectionEdges(const FrameWindow& window, TrackingGraph& graph) {
+  for (std::size_t later = 1; later < window.size(); ++later) {
+    for (std::size_t earlier = 0; earlier < later; ++earlier) {
+      const FrameIndex::EdgesFrom& edges =
+          edgesBetween(window.at(earlier), window.at(later), earlier, later);
+      for (std::size_t e = 0; e < edges.earlier.size(); ++e) {
+        graph.detection_edge_source.push_back(slot_first_node_[earlier] + edges.earlier[e]);
+        graph.detection_edge_target.push_back(slot_first_node_[later] + edges.later[e]);
+      }
+      graph.detection_edge_features.insert(graph.detection_edge_features.end(),
+                                           edges.features.begin(), edges.features.end());
     }
   }
 }
 
-void GraphBuilder::addDetectionEdges(TrackingGraph& graph) {
-  const auto num_slots = static_cast<std::size_t>(graph.num_frames);
-  if (num_slots < 2) return;
-  const double newest_time = node_time_.empty() ? 0.0 : node_time_.back();
+const FrameIndex::EdgesFrom& GraphBuilder::edgesBetween(const WindowFrame& earlier,
+                                                        const WindowFrame& later,
+                                                        std::size_t earlier_slot,
+                                                        std::size_t later_slot) {
+  FrameIndex& later_index = *slot_index_[later_slot];
+  if (const FrameIndex::EdgesFrom* edges = later_index.edgesFrom(earlier.uid)) return *edges;
+  searchDetectionEdges(earlier, *slot_index_[earlier_slot], later, later_index);
+  return *later_index.edgesFrom(earlier.uid);
+}
+
+// Sec. 3.1 truncation: detections of the same class dt apart are joined only within
+// max_speed * dt + detection_margin. One batched search per class: the earlier frame's
+// detections against the later frame's tree.
+void GraphBuilder::searchDetectionEdges(const WindowFrame& earlier,
+                                        const FrameIndex& earlier_index,
+                                        const WindowFrame& later, FrameIndex& later_index) {
+  FrameIndex::EdgesFrom& edges = later_index.startEdgesFrom(earlier.uid);
+  const double dt = later.timestamp - earlier.timestamp;
   for (std::size_t c = 0; c < kNumObjectClasses; ++c) {
-    const auto object_class = static_cast<ObjectClass>(c);
-    for (std::size_t earlier = 0; earlier + 1 < num_slots; ++earlier) {
-      const ClassIndex& sources = indexOf(c, earlier);
-      // The detections of all later slots; for the second newest slot that is the newest alone.
-      ClassIndex& targets = earlier + 2 < num_slots ? laterIndexOf(c, earlier + 1)
-                                                    : indexOf(c, num_slots - 1);
-      if (sources.cloud->empty() || targets.cloud->empty()) continue;
-      const double earlier_time = node_time_[static_cast<std::size_t>(sources.node_of_point[0])];
-      // The widest gate (to the newest frame) plus slack for float rounding in the tree; each
-      // pair's own gate is checked in addDetectionEdge.
-      const double radius = detectionEdgeGate(object_class, newest_time - earlier_time) + 1e-3;
-      for (std::size_t point = 0; point < sources.cloud->size(); ++point) {
-        targets.tree.radiusSearch((*sources.cloud)[point], radius, search_indices_,
-                                  search_distances_);
-        const std::int64_t i = sources.node_of_point[point];
-        for (const int neighbour : search_indices_) {
-          const std::int64_t j = targets.node_of_point[static_cast<std::size_t>(neighbour)];
-          addDetectionEdge(i, j, graph);
-        }
+    const FrameIndex::ClassPoints& sources = earlier_index.points(c);
+    const FrameIndex::ClassPoints& targets = later_index.points(c);
+    if (sources.cloud->empty() || targets.cloud->empty()) continue;
+    const double gate = detectionEdgeGate(static_cast<ObjectClass>(c), dt);
+    // Slack for float rounding in the tree; the exact gate is checked below in double.
+    targets.tree.radiusSearch(*sources.cloud, kAllPoints, gate + 1e-3, neighbours_,
+                              squared_distances_);
+    for (std::size_t point = 0; point < sources.cloud->size(); ++point) {
+      const std::int32_t i = sources.detection[point];
+      const Detection& a = earlier.detections[static_cast<std::size_t>(i)];
+      for (const int neighbour : neighbours_[point]) {
+        const std::int32_t j = targets.detection[static_cast<std::size_t>(neighbour)];
+        const Detection& b = later.detections[static_cast<std::size_t>(j)];
+        if ((b.box.center - a.box.center).head<2>().norm() > gate) continue;
+        edges.earlier.push_back(i);
+        edges.later.push_back(j);
+        appendDetectionEdgeFeatures(a, b, dt, config_.use_velocity, edges.features);
       }
     }
   }
 }
 
-void GraphBuilder::addDetectionEdge(std::int64_t i, std::int64_t j, TrackingGraph& graph) {
-  const Detection& a = *node_detection_[static_cast<std::size_t>(i)];
-  const Detection& b = *node_detection_[static_cast<std::size_t>(j)];
-  const Eigen::Vector3d dp = b.box.center - a.box.center;
-  const double dt = node_time_[static_cast<std::size_t>(j)] - node_time_[static_cast<std::size_t>(i)];
-  if (dp.head<2>().norm() > detectionEdgeGate(a.object_class, dt)) return;
-  const bool velocity = config_.use_velocity;
-  const Eigen::Vector2d va = velocity && a.has_velocity ? a.velocity : Eigen::Vector2d::Zero();
-  const Eigen::Vector2d vb = velocity && b.has_velocity ? b.velocity : Eigen::Vector2d::Zero();
-  const Eigen::Vector3d ds = sizeOf(b.box) - sizeOf(a.box);
-  const Eigen::Vector2d forward = dp.head<2>() - va * dt;
-  const Eigen::Vector2d backward = -dp.head<2>() + vb * dt;
-  graph.detection_edge_source.push_back(i);
-  graph.detection_edge_target.push_back(j);
-  graph.detection_edge_features.insert(
-      graph.detection_edge_features.end(),
-      {static_cast<float>(dt), static_cast<float>(dp.x()), static_cast<float>(dp.y()),
-       static_cast<float>(dp.z()), static_cast<float>(ds.x()), static_cast<float>(ds.y()),
-       static_cast<float>(ds.z()), static_cast<float>(forward.x()), static_cast<float>(forward.y()),
-       static_cast<float>(backward.x()), static_cast<float>(backward.y())});
+bool GraphBuilder::joinsTrackEdge(ObjectClass track_class, std::size_t detection_class) const {
+  return !config_.track_edges_same_class_only || detection_class == classIndex(track_class);
 }
 
+void GraphBuilder::searchTrackEdges(std::size_t num_slots) {
+  for (std::size_t slot = 0; slot < num_slots; ++slot) {
+    for (std::size_t track_class = 0; track_class < kNumObjectClasses; ++track_class) {
+      TrackNodeGroup& group = groupOf(track_class, slot);
+      if (group.points.empty()) continue;
+      const auto object_class = static_cast<ObjectClass>(track_class);
+      const double gate = config_.gate_track_edges
+                              ? config_.gates[track_class].track_edge_gate
+                              : std::numeric_limits<float>::max();
+      for (std::size_t c = 0; c < kNumObjectClasses; ++c) {
+        const FrameIndex::ClassPoints& detections = slot_index_[slot]->points(c);
+        if (!joinsTrackEdge(object_class, c) || detections.cloud->empty()) continue;
+        detections.tree.radiusSearch(group.points, kAllPoints, gate, group.neighbours[c],
+                                     squared_distances_);
+      }
+    }
+  }
+}
+
+// Reads the batched results track node by track node, so the edges keep the order of the nodes.
 void GraphBuilder::addTrackEdges(TrackingGraph& graph) {
   for (std::size_t k = 0; k < track_node_box_.size(); ++k) {
     const Box3D& box = track_node_box_[k];
     const ObjectClass track_class = track_node_class_[k];
-    const double gate = config_.gate_track_edges
-                            ? config_.gates[classIndex(track_class)].track_edge_gate
-                            : std::numeric_limits<float>::max();
-    const pcl::PointXYZ query(static_cast<float>(box.center.x()),
-                              static_cast<float>(box.center.y()), 0.0F);
     const auto slot = static_cast<std::size_t>(graph.track_node_frame[k]);
+    const TrackNodeGroup& group = groupOf(classIndex(track_class), slot);
     for (std::size_t c = 0; c < kNumObjectClasses; ++c) {
-      if (config_.track_edges_same_class_only && c != classIndex(track_class)) continue;
-      ClassIndex& index = indexOf(c, slot);
-      if (index.cloud->empty()) continue;
-      index.tree.radiusSearch(query, gate, search_indices_, search_distances_);
-      for (const int point : search_indices_) {
-        const std::int64_t i = index.node_of_point[static_cast<std::size_t>(point)];
-        const Box3D& detection_box = node_detection_[i]->box;
+      const FrameIndex::ClassPoints& detections = slot_index_[slot]->points(c);
+      if (!joinsTrackEdge(track_class, c) || detections.cloud->empty()) continue;
+      for (const int point : group.neighbours[c][track_node_row_[k]]) {
+        const std::int64_t i =
+            slot_first_node_[slot] + detections.detection[static_cast<std::size_t>(point)];
+        const Box3D& detection_box = node_detection_[static_cast<std::size_t>(i)]->box;
         graph.track_edge_track_node.push_back(static_cast<std::int64_t>(k));
         graph.track_edge_detection.push_back(i);
         graph.track_edge_features.insert(
@@ -246,5 +267,3 @@ void GraphBuilder::addTrackEdges(TrackingGraph& graph) {
 }
 
 }  // namespace ogr3mot
-
-template class pcl::KdTreeFLANN<pcl::PointXYZ, flann::L2<float>>;

@@ -22,7 +22,8 @@ void kalmanUpdate(KalmanState& state, const std::array<int, M>& measured,
   S.diagonal() += measurement_variance;
   const Eigen::Matrix<double, kStateDim, M> K = S.ldlt().solve(PHt.transpose()).transpose();
   state.mean += K * innovation;
-  state.covariance -= K * PHt.transpose();
+  // Coefficient-wise product: Eigen's blocked GEMM path costs more than the work at 11 x 11.
+  state.covariance -= K.lazyProduct(PHt.transpose());
   // Keep the covariance exactly symmetric under rounding.
   state.covariance = 0.5 * (state.covariance + state.covariance.transpose()).eval();
   state.mean(kYaw) = wrapAngle(state.mean(kYaw));

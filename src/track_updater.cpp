@@ -64,26 +64,22 @@ void TrackUpdater::assignDetections(const TrackingGraph& graph, const GraphScore
   active_edges_.assign(graph.numDetections(), graph.detection_edge_source,
                        graph.detection_edge_target, scores.detection_edge, config_.edge_threshold);
 
-  // Active track edges as (track, probability, node), most probable first within a track.
-  struct TrackEdge {
-    std::int64_t track;
-    float probability;
-    std::int64_t node;
-  };
-  std::vector<TrackEdge> track_edges;
+  // Active track edges, most probable first within a track.
+  track_edges_.clear();
   for (std::size_t e = 0; e < graph.numTrackEdges(); ++e) {
     if (scores.track_edge[e] < config_.edge_threshold) continue;
-    track_edges.push_back({graph.track_node_track[graph.track_edge_track_node[e]],
-                           scores.track_edge[e], graph.track_edge_detection[e]});
+    track_edges_.push_back({graph.track_node_track[graph.track_edge_track_node[e]],
+                            scores.track_edge[e], graph.track_edge_detection[e]});
   }
-  std::sort(track_edges.begin(), track_edges.end(), [](const TrackEdge& a, const TrackEdge& b) {
-    return a.track != b.track ? a.track < b.track : a.probability > b.probability;
-  });
+  std::sort(track_edges_.begin(), track_edges_.end(),
+            [](const ActiveTrackEdge& a, const ActiveTrackEdge& b) {
+              return a.track != b.track ? a.track < b.track : a.probability > b.probability;
+            });
 
   // Algorithm 1, line 2: older tracks first (they are more likely true positives).
-  std::vector<std::size_t> order(records_.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+  track_order_.resize(records_.size());
+  std::iota(track_order_.begin(), track_order_.end(), 0);
+  std::stable_sort(track_order_.begin(), track_order_.end(), [&](std::size_t a, std::size_t b) {
     return records_[a].birth_time != records_[b].birth_time
                ? records_[a].birth_time < records_[b].birth_time
                : records_[a].id < records_[b].id;
@@ -91,22 +87,21 @@ void TrackUpdater::assignDetections(const TrackingGraph& graph, const GraphScore
 
   assignments_.clear();
   if (config_.matching == Matching::kDetectionEdges) {
-    assignByDetectionEdges(graph, scores, window, order);
+    assignByDetectionEdges(graph, scores, window, track_order_);
     return;
   }
-  std::vector<std::size_t> per_slot(static_cast<std::size_t>(graph.num_frames));
-  for (const std::size_t t : order) {
+  for (const std::size_t t : track_order_) {
     candidates_.clear();
-    std::fill(per_slot.begin(), per_slot.end(), 0);
+    candidates_per_slot_.assign(static_cast<std::size_t>(graph.num_frames), 0);
     const auto first = std::lower_bound(
-        track_edges.begin(), track_edges.end(), static_cast<std::int64_t>(t),
-        [](const TrackEdge& edge, std::int64_t track) { return edge.track < track; });
-    for (auto edge = first; edge != track_edges.end() && edge->track == static_cast<std::int64_t>(t);
-         ++edge) {
+        track_edges_.begin(), track_edges_.end(), static_cast<std::int64_t>(t),
+        [](const ActiveTrackEdge& edge, std::int64_t track) { return edge.track < track; });
+    for (auto edge = first;
+         edge != track_edges_.end() && edge->track == static_cast<std::int64_t>(t); ++edge) {
       const auto node = static_cast<std::size_t>(edge->node);
       const auto slot = static_cast<std::size_t>(graph.detection_frame[node]);
-      if (used_[node] || per_slot[slot] >= config_.max_candidates_per_frame) continue;
-      ++per_slot[slot];
+      if (used_[node] || candidates_per_slot_[slot] >= config_.max_candidates_per_frame) continue;
+      ++candidates_per_slot_[slot];
       candidates_.push_back({edge->node, graph.detection_frame[node], graph.detection_score[node]});
     }
     TrackAssignment assignment{records_[t].id, {}, 0, false};

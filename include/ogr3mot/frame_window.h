@@ -13,6 +13,9 @@ namespace ogr3mot {
 // One frame as the graph sees it: validated detections plus where the ego was.
 struct WindowFrame {
   std::int64_t sequence = 0;  // position in the tracker's input stream
+  // Never reused within the process (0: no frame yet): caches of what is computed from a frame's
+  // contents key on it, whichever window or tracker the frame came through.
+  std::uint64_t uid = 0;
   double timestamp = 0.0;
   Eigen::Vector3d ego_position = Eigen::Vector3d::Zero();
   std::vector<Detection> detections;

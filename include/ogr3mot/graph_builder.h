@@ -1,12 +1,10 @@
 #pragma once
 
-#include <flann/algorithms/dist.h>
-#include <pcl/kdtree/kdtree_flann.h>
-#include <pcl/point_types.h>
-
 #include <array>
+#include <deque>
 #include <vector>
 
+#include "ogr3mot/frame_index.h"
 #include "ogr3mot/frame_window.h"
 #include "ogr3mot/object_class.h"
 #include "ogr3mot/track_record.h"
@@ -38,8 +36,11 @@ struct GraphBuilderConfig {
 };
 
 // Builds the tracking graph of Sec. 3.1 from the frame window and the active tracks. Detection
-// edges come from PCL KD-tree radius searches (the truncation), one tree per class and frame, so
-// the cost grows as N log N in detections. Buffers and trees are members, reused frame to frame.
+// and track edges come from PCL KD-tree radius searches (the truncation), one tree per class and
+// frame, so the cost grows as N log N in detections. What depends only on one frame (node
+// features, trees) or on two (the detection edges between them) is computed once, when the
+// newer frame arrives, and kept in a FrameIndex while both stay in the window; each graph adds
+// the centring, the track nodes and the track edges. Buffers are members, reused frame to frame.
 class GraphBuilder {
  public:
   explicit GraphBuilder(GraphBuilderConfig config);
@@ -53,45 +54,44 @@ class GraphBuilder {
   double detectionEdgeGate(ObjectClass object_class, double dt) const;
 
  private:
-  // Compiled in graph_builder.cpp rather than taken precompiled from libpcl_kdtree: there FLANN
-  // wraps every single-point search in an OpenMP parallel region, which cost more than the
-  // search itself (see docs/benchmarks.md).
-  using BevTree = pcl::KdTreeFLANN<pcl::PointXYZ, flann::L2<float>>;
-  // The detections of one class in one frame slot.
-  struct ClassIndex {
-    pcl::PointCloud<pcl::PointXYZ>::Ptr cloud;
-    std::vector<std::int64_t> node_of_point;
-    BevTree tree{false};  // results unsorted by distance: nothing needs that order
+  using Neighbours = std::vector<pcl::Indices>;  // per query point, indices into a tree's cloud
+  // The track nodes of one class in one frame slot, queried together against each detection
+  // class they may join.
+  struct TrackNodeGroup {
+    pcl::PointCloud<pcl::PointXYZ> points;
+    std::array<Neighbours, kNumObjectClasses> neighbours;  // by detection class
   };
-  ClassIndex& indexOf(std::size_t class_index, std::size_t slot) {
-    return class_index_[slot * kNumObjectClasses + class_index];
-  }
-  // The detections of one class in `slot` and every later slot: one search per earlier detection
-  // finds all its detection edges.
-  ClassIndex& laterIndexOf(std::size_t class_index, std::size_t slot) {
-    return later_index_[slot * kNumObjectClasses + class_index];
+  TrackNodeGroup& groupOf(std::size_t class_index, std::size_t slot) {
+    return track_groups_[slot * kNumObjectClasses + class_index];
   }
 
+  void indexWindow(const FrameWindow& window);
+  FrameIndex& indexOf(const WindowFrame& frame, const FrameWindow& window);
+  const FrameIndex::EdgesFrom& edgesBetween(const WindowFrame& earlier, const WindowFrame& later,
+                                            std::size_t earlier_slot, std::size_t later_slot);
+  void searchDetectionEdges(const WindowFrame& earlier, const FrameIndex& earlier_index,
+                            const WindowFrame& later, FrameIndex& later_index);
   void addDetectionNodes(const FrameWindow& window, TrackingGraph& graph);
   void addTrackNodes(const FrameWindow& window, const std::vector<TrackRecord>& tracks,
                      TrackingGraph& graph);
-  void indexDetections(std::size_t num_slots);
-  void addDetectionEdges(TrackingGraph& graph);
-  void addDetectionEdge(std::int64_t i, std::int64_t j, TrackingGraph& graph);
+  void addDetectionEdges(const FrameWindow& window, TrackingGraph& graph);
+  bool joinsTrackEdge(ObjectClass track_class, std::size_t detection_class) const;
+  void searchTrackEdges(std::size_t num_slots);
   void addTrackEdges(TrackingGraph& graph);
 
   GraphBuilderConfig config_;
-  // Per-node scratch copied from the window for fast access while building edges.
+  // One per frame of the window and spare ones to reuse; a deque so references stay valid.
+  std::deque<FrameIndex> frame_indices_;
+  std::vector<FrameIndex*> slot_index_;         // the index of each window slot
+  std::vector<std::int64_t> slot_first_node_;  // the first detection node of each slot
   std::vector<const Detection*> node_detection_;
-  std::vector<double> node_time_;
-  std::vector<std::int64_t> frame_of_node_;
+  Eigen::Vector3d center_ = Eigen::Vector3d::Zero();
   std::vector<Box3D> track_node_box_;
   std::vector<ObjectClass> track_node_class_;
-  Eigen::Vector3d center_ = Eigen::Vector3d::Zero();
-  std::vector<ClassIndex> class_index_;  // [slot][class], flattened
-  std::vector<ClassIndex> later_index_;  // [slot][class], flattened; slot 0 unused
-  std::vector<int> search_indices_;
-  std::vector<float> search_distances_;
+  std::vector<std::size_t> track_node_row_;    // the node's point in its TrackNodeGroup
+  std::vector<TrackNodeGroup> track_groups_;   // [slot][class], flattened
+  Neighbours neighbours_;
+  std::vector<std::vector<float>> squared_distances_;  // unused output of the search
 };
 
 }  // namespace ogr3mot

@@ -72,6 +72,13 @@ class TrackUpdater {
   Track snapshot(std::size_t index, double now) const;
 
  private:
+  // An active track edge as (track, probability, detection node).
+  struct ActiveTrackEdge {
+    std::int64_t track;
+    float probability;
+    std::int64_t node;
+  };
+
   void assignDetections(const TrackingGraph& graph, const GraphScores& scores,
                         const FrameWindow& window);
   void assignByDetectionEdges(const TrackingGraph& graph, const GraphScores& scores,
@@ -97,6 +104,9 @@ class TrackUpdater {
   std::vector<bool> used_;
   std::vector<TrackAssignment> assignments_;
   std::vector<AssignmentCandidate> candidates_;
+  std::vector<ActiveTrackEdge> track_edges_;  // most probable first within a track
+  std::vector<std::size_t> track_order_;      // Algorithm 1's order of the tracks
+  std::vector<std::size_t> candidates_per_slot_;
   std::vector<std::pair<std::int64_t, std::int64_t>> newest_partners_;  // MPN: (source, newest target)
   std::vector<std::pair<std::int64_t, int>> mpn_votes_;                  // MPN: (newest node, edges)
   std::size_t last_terminated_ = 0;

@@ -215,3 +215,103 @@ TEST(GraphBuilder, EmptyWindowAndEmptyFramesGiveAnEmptyGraph) {
   EXPECT_EQ(graph.numTrackNodes(), 1u);
   EXPECT_EQ(graph.numTrackEdges(), 0u);
 }
+
+namespace {
+
+// A dense, moving scene: `count` cars and pedestrians that advance 1 m per frame, plus clutter.
+Frame movingScene(int frame, int count) {
+  std::vector<Detection> detections;
+  for (int k = 0; k < count; ++k) {
+    const ObjectClass object_class = k % 3 == 0 ? ObjectClass::kPedestrian : ObjectClass::kCar;
+    detections.push_back(makeDetection(3.0 * k + frame, 0.7 * (k % 5), object_class, 0.5));
+    detections.push_back(makeDetection(2.0 * k - 1.3 * frame, 6.0 + 0.4 * (k % 7), object_class));
+  }
+  return makeFrame(0.5 * frame, detections);
+}
+
+void expectSameGraph(const TrackingGraph& a, const TrackingGraph& b) {
+  EXPECT_EQ(a.num_frames, b.num_frames);
+  EXPECT_EQ(a.detection_features, b.detection_features);
+  EXPECT_EQ(a.detection_refs, b.detection_refs);
+  EXPECT_EQ(a.track_features, b.track_features);
+  EXPECT_EQ(a.detection_edge_source, b.detection_edge_source);
+  EXPECT_EQ(a.detection_edge_target, b.detection_edge_target);
+  EXPECT_EQ(a.detection_edge_features, b.detection_edge_features);
+  EXPECT_EQ(a.track_edge_track_node, b.track_edge_track_node);
+  EXPECT_EQ(a.track_edge_detection, b.track_edge_detection);
+  EXPECT_EQ(a.track_edge_features, b.track_edge_features);
+}
+
+}  // namespace
+
+// The builder keeps each frame's trees and the detection edges between frames while they stay in
+// the window: a builder that has seen the stream builds exactly the graph a fresh one builds.
+TEST(GraphBuilder, KeptFrameIndicesGiveTheGraphOfAFreshBuilder) {
+  FrameWindow window(3);
+  GraphBuilder streaming(GraphBuilderConfig{});
+  TrackRecord track;
+  track.id = 1;
+  for (int frame = 0; frame < 7; ++frame) {
+    window.push(frame, movingScene(frame, 12));
+    track.predicted = makeDetection(frame, 0.0).box;
+    if (frame > 0) track.history.push_back({frame - 1, makeDetection(frame - 1, 0.1).box});
+    if (track.history.size() > 2) track.history.erase(track.history.begin());
+    TrackingGraph kept;
+    TrackingGraph fresh;
+    streaming.build(window, {track}, kept);
+    GraphBuilder(GraphBuilderConfig{}).build(window, {track}, fresh);
+    if (frame > 0) ASSERT_GT(fresh.numDetectionEdges(), 0u);
+    expectSameGraph(kept, fresh);
+  }
+}
+
+// What the builder kept is keyed by the frames themselves, not by their sequence numbers: another
+// window with the same sequence numbers and other detections gets its own edges.
+TEST(GraphBuilder, KeptIndicesNeverLeakIntoAnotherWindow) {
+  GraphBuilder builder(GraphBuilderConfig{});
+  FrameWindow first(3);
+  FrameWindow second(3);
+  for (int frame = 0; frame < 3; ++frame) {
+    first.push(frame, movingScene(frame, 12));
+    second.push(frame, movingScene(frame + 5, 4));
+  }
+  TrackingGraph graph;
+  TrackingGraph fresh;
+  builder.build(first, {}, graph);
+  builder.build(second, {}, graph);
+  GraphBuilder(GraphBuilderConfig{}).build(second, {}, fresh);
+  expectSameGraph(graph, fresh);
+  builder.build(first, {}, graph);  // and back: the first window's frames are indexed anew
+  GraphBuilder(GraphBuilderConfig{}).build(first, {}, fresh);
+  expectSameGraph(graph, fresh);
+}
+
+// Each pair of frames is searched once: every detection edge of the newest graph that joins two
+// older frames is one the previous graph already had (same nodes, same features).
+TEST(GraphBuilder, EdgesBetweenOlderFramesAreThoseOfThePreviousGraph) {
+  FrameWindow window(3);
+  GraphBuilder builder(GraphBuilderConfig{});
+  TrackingGraph previous;
+  TrackingGraph graph;
+  for (int frame = 0; frame < 3; ++frame) window.push(frame, movingScene(frame, 12));
+  builder.build(window, {}, previous);
+  window.push(3, movingScene(3, 12));
+  builder.build(window, {}, graph);
+  std::size_t carried = 0;
+  for (std::size_t e = 0; e < graph.numDetectionEdges(); ++e) {
+    const DetectionRef& source = graph.detection_refs[graph.detection_edge_source[e]];
+    const DetectionRef& target = graph.detection_refs[graph.detection_edge_target[e]];
+    if (target.frame_sequence == 3) continue;
+    bool found = false;
+    for (std::size_t p = 0; p < previous.numDetectionEdges() && !found; ++p) {
+      found = previous.detection_refs[previous.detection_edge_source[p]] == source &&
+              previous.detection_refs[previous.detection_edge_target[p]] == target &&
+              row(previous.detection_edge_features, p, kDetectionEdgeFeatureDim) ==
+                  row(graph.detection_edge_features, e, kDetectionEdgeFeatureDim);
+    }
+    EXPECT_TRUE(found) << "edge " << source.frame_sequence << ":" << source.index << " -> "
+                       << target.frame_sequence << ":" << target.index;
+    ++carried;
+  }
+  EXPECT_GT(carried, 0u);
+}
