@@ -164,8 +164,7 @@ void GraphBuilder::addTrackNodes(const FrameWindow& window, const std::vector<Tr
 void GraphBuilder::addDetectionEdges(const FrameWindow& window, TrackingGraph& graph) {
   for (std::size_t later = 1; later < window.size(); ++later) {
     for (std::size_t earlier = 0; earlier < later; ++earlier) {
-      const FrameIndex::EdgesFrom& edges =
-          edgesBetween(window.at(earlier), window.at(later), earlier, later);
+      const FrameIndex::EdgesFrom& edges = edgesBetween(window, earlier, later);
       for (std::size_t e = 0; e < edges.earlier.size(); ++e) {
         graph.detection_edge_source.push_back(slot_first_node_[earlier] + edges.earlier[e]);
         graph.detection_edge_target.push_back(slot_first_node_[later] + edges.later[e]);
@@ -176,14 +175,13 @@ void GraphBuilder::addDetectionEdges(const FrameWindow& window, TrackingGraph& g
   }
 }
 
-const FrameIndex::EdgesFrom& GraphBuilder::edgesBetween(const WindowFrame& earlier,
-                                                        const WindowFrame& later,
-                                                        std::size_t earlier_slot,
-                                                        std::size_t later_slot) {
-  FrameIndex& later_index = *slot_index_[later_slot];
-  if (const FrameIndex::EdgesFrom* edges = later_index.edgesFrom(earlier.uid)) return *edges;
-  searchDetectionEdges(earlier, *slot_index_[earlier_slot], later, later_index);
-  return *later_index.edgesFrom(earlier.uid);
+const FrameIndex::EdgesFrom& GraphBuilder::edgesBetween(const FrameWindow& window,
+                                                        std::size_t earlier, std::size_t later) {
+  const WindowFrame& earlier_frame = window.at(earlier);
+  FrameIndex& later_index = *slot_index_[later];
+  if (const FrameIndex::EdgesFrom* edges = later_index.edgesFrom(earlier_frame.uid)) return *edges;
+  searchDetectionEdges(earlier_frame, *slot_index_[earlier], window.at(later), later_index);
+  return *later_index.edgesFrom(earlier_frame.uid);
 }
 
 // Sec. 3.1 truncation: detections of the same class dt apart are joined only within

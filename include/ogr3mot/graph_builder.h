@@ -67,8 +67,8 @@ class GraphBuilder {
 
   void indexWindow(const FrameWindow& window);
   FrameIndex& indexOf(const WindowFrame& frame, const FrameWindow& window);
-  const FrameIndex::EdgesFrom& edgesBetween(const WindowFrame& earlier, const WindowFrame& later,
-                                            std::size_t earlier_slot, std::size_t later_slot);
+  const FrameIndex::EdgesFrom& edgesBetween(const FrameWindow& window, std::size_t earlier,
+                                            std::size_t later);
   void searchDetectionEdges(const WindowFrame& earlier, const FrameIndex& earlier_index,
                             const WindowFrame& later, FrameIndex& later_index);
   void addDetectionNodes(const FrameWindow& window, TrackingGraph& graph);
