@@ -7,7 +7,7 @@
 #include <nodelet/loader.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
-#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_msgs/TFMessage.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <boost/make_shared.hpp>
@@ -70,7 +70,12 @@ class Pipeline : public ::testing::Test {
     diagnostics_sub_ = nh_.subscribe("/diagnostics", 50,
                                      &Inbox<diagnostic_msgs::DiagnosticArray>::onMessage,
                                      &diagnostics_);
+    // /tf published by hand, not by a TransformBroadcaster, so the test can wait until the
+    // tracker's tf listener is connected: a transform sent before that is lost, and the
+    // detections stamped with it wait for it in vain.
+    tf_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", 100);
     ASSERT_TRUE(waitFor([&] { return detections_.getNumSubscribers() > 0 &&
+                                     tf_.getNumSubscribers() > 0 &&
                                      tracks_sub_.getNumPublishers() > 0 &&
                                      markers_sub_.getNumPublishers() > 0; }, 30.0));
   }
@@ -85,7 +90,9 @@ class Pipeline : public ::testing::Test {
     transform.child_frame_id = "lidar";
     transform.transform.translation.x = sensor_x;
     transform.transform.rotation.w = 1.0;
-    broadcaster_.sendTransform(transform);
+    tf2_msgs::TFMessage transforms;
+    transforms.transforms.push_back(transform);
+    tf_.publish(transforms);
     auto message = boost::make_shared<ogr3mot::Detection3DArray>();
     message->header.stamp = stamp;
     message->header.frame_id = frame;
@@ -109,11 +116,11 @@ class Pipeline : public ::testing::Test {
 
   ros::NodeHandle nh_;
   ros::Publisher detections_;
+  ros::Publisher tf_;
   ros::Subscriber tracks_sub_, markers_sub_, diagnostics_sub_;
   Inbox<ogr3mot::Track3DArray> tracks_;
   Inbox<visualization_msgs::MarkerArray> markers_;
   Inbox<diagnostic_msgs::DiagnosticArray> diagnostics_;
-  tf2_ros::TransformBroadcaster broadcaster_;
   ros::Time start_ = ros::Time::now();
 };
 
