@@ -22,9 +22,7 @@ void writeNodeFeatures(const Detection& detection, const Eigen::Vector3d& ego_po
   f[7] = velocity ? static_cast<float>(detection.velocity.y()) : 0.0F;
   f[8] = static_cast<float>(std::sin(detection.box.yaw));
   f[9] = static_cast<float>(std::cos(detection.box.yaw));
-  for (std::size_t c = 0; c < kNumObjectClasses; ++c) {
-    f[10 + c] = c == classIndex(detection.object_class) ? 1.0F : 0.0F;
-  }
+  writeOneHot(detection.object_class, f + 10);
   f[17] = static_cast<float>(detection.score);
   f[18] = static_cast<float>((detection.box.center - ego_position).head<2>().norm());
 }

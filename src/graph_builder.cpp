@@ -31,12 +31,6 @@ void appendDetectionEdgeFeatures(const Detection& a, const Detection& b, double 
                    static_cast<float>(backward.x()), static_cast<float>(backward.y())});
 }
 
-void appendOneHot(std::vector<float>& features, ObjectClass object_class) {
-  for (std::size_t c = 0; c < kNumObjectClasses; ++c) {
-    features.push_back(c == classIndex(object_class) ? 1.0F : 0.0F);
-  }
-}
-
 // No index subset: every point of a query cloud is searched.
 const pcl::Indices kAllPoints;
 
@@ -154,7 +148,8 @@ void GraphBuilder::addTrackNodes(const FrameWindow& window, const std::vector<Tr
       f.insert(f.end(), {static_cast<float>(box->width), static_cast<float>(box->length),
                          static_cast<float>(box->height), static_cast<float>(std::sin(box->yaw)),
                          static_cast<float>(std::cos(box->yaw))});
-      appendOneHot(f, track.object_class);
+      f.resize(f.size() + kNumObjectClasses);
+      writeOneHot(track.object_class, f.data() + f.size() - kNumObjectClasses);
     }
   }
 }

@@ -8,6 +8,12 @@ constexpr std::array<std::string_view, kNumObjectClasses> kClassNames = {
 };
 }  // namespace
 
+void writeOneHot(ObjectClass object_class, float* out) {
+  for (std::size_t c = 0; c < kNumObjectClasses; ++c) {
+    out[c] = c == classIndex(object_class) ? 1.0F : 0.0F;
+  }
+}
+
 std::string_view className(ObjectClass object_class) {
   return kClassNames.at(classIndex(object_class));
 }

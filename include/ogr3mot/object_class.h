@@ -31,6 +31,9 @@ constexpr std::size_t classIndex(ObjectClass object_class) {
   return static_cast<std::size_t>(object_class);
 }
 
+// The class's one-hot feature (kNumObjectClasses floats, class order above) written to `out`.
+void writeOneHot(ObjectClass object_class, float* out);
+
 // nuScenes tracking name, e.g. "car".
 std::string_view className(ObjectClass object_class);
 
