@@ -36,6 +36,10 @@ def main() -> int:
     parser.add_argument("--batch-size", type=int, default=16, help="graphs per batch (paper: 16)")
     parser.add_argument("--learning-rate", type=float, default=5e-4, help="Adam learning rate (paper: 5e-4)")
     parser.add_argument("--weight-decay", type=float, default=0.01, help="weight decay (paper: 0.01)")
+    parser.add_argument("--coupled-weight-decay", action="store_true",
+                        help="ablation: Adam's L2-in-the-gradient decay instead of decoupled decay (AdamW)")
+    parser.add_argument("--node-self-input", action="store_true",
+                        help="node updates also see the node's previous and initial embeddings (not in Eq. 5)")
     parser.add_argument("--no-focal-loss", action="store_true", help="plain binary cross-entropy")
     parser.add_argument("--no-node-features", action="store_true", help="ablation: node inputs zeroed")
     parser.add_argument("--no-edge-features", action="store_true", help="ablation: edge inputs zeroed")
@@ -78,10 +82,12 @@ def run_stage(args: argparse.Namespace, out: Path) -> None:
 
     config = TrainingConfig(iterations=args.iterations, epochs=args.epochs, batch_size=args.batch_size,
                             learning_rate=args.learning_rate, weight_decay=args.weight_decay,
+                            decoupled_weight_decay=not args.coupled_weight_decay,
                             use_focal_loss=not args.no_focal_loss, seed=args.seed)
     torch.manual_seed(args.seed)
     model = NmpNetwork(iterations=args.iterations, use_velocity=sources["use_velocity"],
-                       use_node_features=not args.no_node_features, use_edge_features=not args.no_edge_features)
+                       use_node_features=not args.no_node_features, use_edge_features=not args.no_edge_features,
+                       node_self_input=args.node_self_input)
     checkpoints = args.checkpoints or out.with_name(out.stem + "-checkpoints")
     if args.two_stage:
         checkpoints = out.with_name(out.stem + "-checkpoints")

@@ -104,15 +104,18 @@ PYBIND11_MODULE(ogr3mot_py, m) {
 
   py::class_<AugmentationConfig>(m, "Augmentation")
       .def(py::init([](double drop_detection, double position_noise, double end_object,
-                       double drop_track, std::uint32_t seed) {
-             return AugmentationConfig{drop_detection, position_noise, end_object, drop_track, seed};
+                       double drop_track, std::uint32_t seed, double drop_all_tracks) {
+             return AugmentationConfig{drop_detection, position_noise, end_object, drop_track,
+                                       drop_all_tracks, seed};
            }),
            py::arg("drop_detection") = 0.0, py::arg("position_noise") = 0.0,
-           py::arg("end_object") = 0.0, py::arg("drop_track") = 0.0, py::arg("seed") = 0)
+           py::arg("end_object") = 0.0, py::arg("drop_track") = 0.0, py::arg("seed") = 0,
+           py::arg("drop_all_tracks") = 0.0)
       .def_readwrite("drop_detection", &AugmentationConfig::drop_detection)
       .def_readwrite("position_noise", &AugmentationConfig::position_noise)
       .def_readwrite("end_object", &AugmentationConfig::end_object)
       .def_readwrite("drop_track", &AugmentationConfig::drop_track)
+      .def_readwrite("drop_all_tracks", &AugmentationConfig::drop_all_tracks)
       .def_readwrite("seed", &AugmentationConfig::seed);
 
   m.def("generate_graphs", &generateGraphs, py::arg("sequence"), py::arg("config"),

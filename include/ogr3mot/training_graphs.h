@@ -19,6 +19,8 @@ struct AugmentationConfig {
                                 // (all detections of a track removed: termination)
   double drop_track = 0.0;      // probability that a track is left out of a graph while its
                                 // detections stay (initialisation)
+  double drop_all_tracks = 0.0;  // probability that a graph loses every track (as at a sequence
+                                 // start: many true detections without a track edge)
   std::uint32_t seed = 0;
 };
 

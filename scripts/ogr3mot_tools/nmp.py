@@ -65,12 +65,15 @@ class NmpNetwork(nn.Module):
     use_track_nodes: bool
     use_node_features: bool  # ablation "w/o node features": node inputs zeroed
     use_edge_features: bool  # ablation "w/o edge features": edge inputs zeroed
+    # Option (not in Eq. 5 / 8): node updates also see the node's previous and initial embeddings,
+    # so a detection without edges keeps its own features instead of one constant embedding.
+    node_self_input: bool
     classes: List[str]
     training_info: str  # JSON: data, rate, commit and settings it was trained with (set by export)
 
     def __init__(self, iterations: int = 4, window_frames: int = 3, use_velocity: bool = True,
                  use_track_nodes: bool = True, use_node_features: bool = True,
-                 use_edge_features: bool = True) -> None:
+                 use_edge_features: bool = True, node_self_input: bool = False) -> None:
         super().__init__()
         self.feature_schema_version = FEATURE_SCHEMA_VERSION
         self.window_frames = window_frames
@@ -79,6 +82,7 @@ class NmpNetwork(nn.Module):
         self.use_track_nodes = use_track_nodes
         self.use_node_features = use_node_features
         self.use_edge_features = use_edge_features
+        self.node_self_input = node_self_input
         self.classes = list(CLASSES)
         self.training_info = "{}"
         e = EMBEDDING
@@ -95,9 +99,10 @@ class NmpNetwork(nn.Module):
         self.message_past = mlp([3 * e, 256, 256, 128, e])
         self.message_future = mlp([3 * e, 256, 256, 128, e])
         self.message_track = mlp([3 * e, 256, 256, 128, e])
-        self.update_detection = nn.Sequential(nn.Linear(3 * e, e), nn.ReLU())
+        self_inputs = 2 if node_self_input else 0
+        self.update_detection = nn.Sequential(nn.Linear((3 + self_inputs) * e, e), nn.ReLU())
         self.message_to_track = mlp([3 * e, 256, 256, 128, e])
-        self.update_track = nn.Linear(e, e)
+        self.update_track = nn.Linear((1 + self_inputs) * e, e)
         self.classify_detection = mlp([e, 128, 32, 8, 1], last_relu=False)
         self.classify_detection_edge = mlp([e, 128, 32, 8, 1], last_relu=False)
         self.classify_track_edge = mlp([e, 128, 32, 8, 1], last_relu=False)
@@ -137,10 +142,15 @@ class NmpNetwork(nn.Module):
             if not self.use_track_nodes:
                 from_tracks = from_tracks * 0.0
             to_tracks = self.message_to_track(torch.cat([h_td, h_t[track_edge_track], h_t0[track_edge_track]], 1))
-            h_d = self.update_detection(torch.cat([scatter_sum(past, edge_target, num_detections),
-                                                   scatter_sum(future, edge_source, num_detections),
-                                                   scatter_sum(from_tracks, track_edge_detection, num_detections)], 1))
-            h_t = self.update_track(scatter_sum(to_tracks, track_edge_track, num_tracks))
+            detection_inputs = [scatter_sum(past, edge_target, num_detections),
+                                scatter_sum(future, edge_source, num_detections),
+                                scatter_sum(from_tracks, track_edge_detection, num_detections)]
+            track_inputs = [scatter_sum(to_tracks, track_edge_track, num_tracks)]
+            if self.node_self_input:
+                detection_inputs += [h_d, h_d0]
+                track_inputs += [h_t, h_t0]
+            h_d = self.update_detection(torch.cat(detection_inputs, 1))
+            h_t = self.update_track(torch.cat(track_inputs, 1))
             out.append((self.classify_detection(h_d).squeeze(1), self.classify_detection_edge(h_dd).squeeze(1),
                         self.classify_track_edge(h_td).squeeze(1)))
         if self.iterations == 0:

@@ -26,6 +26,10 @@ class TrainingConfig:
     batch_size: int = 16           # paper: 16 graphs
     learning_rate: float = 5e-4    # paper: 0.0005, Adam
     weight_decay: float = 0.01     # paper: 0.01
+    # Decoupled decay (AdamW: w <- w (1 - lr wd) beside the Adam step). Coupled decay (Adam's own
+    # weight_decay, an L2 term in the gradient that Adam rescales) drove 42 % of the weights of
+    # the first shipped models to |w| < 1e-4; kept as an ablation.
+    decoupled_weight_decay: bool = True
     focal_gamma: float = 1.0       # paper: focal loss with "beta" = 1
     use_focal_loss: bool = True
     seed: int = 0
@@ -121,7 +125,7 @@ def train(model: NmpNetwork, graphs_of_epoch: Callable[[int], List[Graph]], conf
     random.seed(config.seed)
     torch.set_flush_denormal(True)  # denormals slow CPU training about tenfold (see export)
     model.to(device).train()
-    optimiser = torch.optim.Adam(model.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay)
+    optimiser = make_optimiser(model, config)
     start_epoch, first = 0, None
     if checkpoints is not None and (checkpoints / CHECKPOINT).exists():
         start_epoch = resume(checkpoints / CHECKPOINT, model, optimiser, config)  # normalisers included
@@ -155,13 +159,19 @@ def train(model: NmpNetwork, graphs_of_epoch: Callable[[int], List[Graph]], conf
     return model.cpu().eval()
 
 
+def make_optimiser(model: NmpNetwork, config: TrainingConfig) -> torch.optim.Optimizer:
+    kind = torch.optim.AdamW if config.decoupled_weight_decay else torch.optim.Adam
+    return kind(model.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay)
+
+
 CHECKPOINT = "checkpoint.pt"
 
 
 def model_arguments(model: NmpNetwork) -> dict:
     return {"iterations": model.iterations, "window_frames": model.window_frames,
             "use_velocity": model.use_velocity, "use_track_nodes": model.use_track_nodes,
-            "use_node_features": model.use_node_features, "use_edge_features": model.use_edge_features}
+            "use_node_features": model.use_node_features, "use_edge_features": model.use_edge_features,
+            "node_self_input": model.node_self_input}
 
 
 def save_checkpoint(path: Path, model: NmpNetwork, optimiser: torch.optim.Optimizer, config: TrainingConfig,
@@ -256,7 +266,8 @@ def graph_sources(files: Sequence[Path], args: argparse.Namespace) -> dict:
     """Where a model's graphs came from, for its metadata."""
     sources = {"sequences": [f.stem for f in files], "config": str(args.config), "frame_rate_hz": frame_rate_hz(files),
                "use_velocity": bool(json.loads(files[0].read_text())["detector"]["has_velocity"]),
-               "augmentation": not args.no_augmentation, "commit": source_commit(), "stage": 1}
+               "augmentation": not args.no_augmentation, "commit": source_commit(), "stage": 1,
+               "driver": args.driver}
     if args.driver_model:
         driver = json.loads(torch.jit.load(str(args.driver_model)).training_info)
         sources.update(stage=2, driver_model=str(args.driver_model), driver_commit=driver.get("commit", "unknown"))
@@ -276,6 +287,13 @@ def add_graph_arguments(parser: argparse.ArgumentParser) -> None:
                         help="augmentation: P(an object's detections stop at a random time)")
     parser.add_argument("--drop-track", type=float, default=0.1,
                         help="augmentation: P(a track is left out of a graph, its detections kept)")
+    parser.add_argument("--drop-all-tracks", type=float, default=0.0,
+                        help="augmentation: P(a graph loses every track, as at a sequence start)")
+    parser.add_argument("--driver", default="heuristic",
+                        help="stage one: which classifier drives the tracker that makes the graphs (labels always "
+                             "come from the ground truth): 'oracle' (tracks only of real objects: the paper), "
+                             "'heuristic' (the tracks a real tracker holds, false and fragmented ones included), "
+                             "or a comma-separated list taken in turn per sequence and epoch (default: heuristic)")
     parser.add_argument("--seed", type=int, default=0, help="seed of augmentation, shuffling and weights")
     parser.add_argument("--driver-model", type=Path, default=None,
                         help="stage two: this (stage-one) model drives the tracker, so the graphs hold the "
@@ -293,18 +311,31 @@ def training_files(args: argparse.Namespace) -> List[Path]:
     return files
 
 
+DRIVERS = ("oracle", "heuristic")
+
+
+def stage_one_drivers(text: str) -> List[str]:
+    drivers = [d.strip() for d in text.split(",")]
+    unknown = [d for d in drivers if d not in DRIVERS]
+    if unknown or not drivers:
+        raise SystemExit(f"--driver: unknown driver(s) {unknown}; choose from {', '.join(DRIVERS)}")
+    return drivers
+
+
 def epoch_graphs(files: Sequence[Path], args: argparse.Namespace, epoch: int) -> List[Graph]:
     """The graphs of one epoch (stage one, or stage two with args.driver_model), augmented with
-    seeds fixed by (seed, epoch, file)."""
+    seeds fixed by (seed, epoch, file); stage one's drivers are taken in turn per (file, epoch)."""
     import ogr3mot_py
 
+    drivers = stage_one_drivers(args.driver)
     graphs: List[Graph] = []
     for k, path in enumerate(files):
         seed = args.seed * 100000 + epoch * 1000 + k
         augmentation = ogr3mot_py.Augmentation(seed=seed)
         if not args.no_augmentation:
             augmentation = ogr3mot_py.Augmentation(args.drop_detection, args.position_noise, args.end_object,
-                                                   args.drop_track, seed)
+                                                   args.drop_track, seed, args.drop_all_tracks)
         graphs += ogr3mot_py.generate_graphs(str(path), str(args.config), augmentation,
-                                             model=str(args.driver_model or ""))
+                                             model=str(args.driver_model or ""),
+                                             driver=drivers[(k + epoch) % len(drivers)])
     return graphs

@@ -1,0 +1,119 @@
+"""The training recipe of the learned tracker (issue 14): decoupled weight decay, and stage-one
+graphs whose tracks look like the tracks the tracker really holds (no label shortcut through
+track edges), measured against the heuristic tracker's inference graphs of the same scenes."""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import pytest
+import torch
+from conftest import REPO_ROOT
+from ogr3mot_tools.nmp import NmpNetwork
+from ogr3mot_tools.sequence import write_sequence
+from ogr3mot_tools.shortcut import shortcut_statistics
+from ogr3mot_tools.synthetic import DetectorModel, SceneConfig, generate_scene
+from ogr3mot_tools.training import TrainingConfig, add_graph_arguments, epoch_graphs, make_optimiser
+
+CONFIG = REPO_ROOT / "config" / "tracker.yaml"
+
+
+def zero_gradient_step(config: TrainingConfig) -> tuple[dict, dict]:
+    torch.manual_seed(0)
+    model = NmpNetwork(iterations=1)
+    before = {name: p.detach().clone() for name, p in model.named_parameters()}
+    optimiser = make_optimiser(model, config)
+    for p in model.parameters():
+        p.grad = torch.zeros_like(p)
+    optimiser.step()
+    return before, {name: p.detach() for name, p in model.named_parameters()}
+
+
+def test_decoupled_weight_decay_multiplies_each_weight_by_one_minus_lr_wd() -> None:
+    config = TrainingConfig(learning_rate=5e-4, weight_decay=0.01)
+    assert config.decoupled_weight_decay  # the default
+    before, after = zero_gradient_step(config)
+    factor = 1.0 - config.learning_rate * config.weight_decay
+    for name, weight in before.items():
+        assert torch.equal(after[name], weight * factor), name
+
+
+def test_coupled_weight_decay_is_the_adam_step_on_an_l2_gradient() -> None:
+    # Adam divides the decay gradient wd * w by its own magnitude: every non-zero weight moves by
+    # about lr towards zero, whatever its size (what starved the first shipped models).
+    before, after = zero_gradient_step(TrainingConfig(decoupled_weight_decay=False))
+    weight = before["encode_detection.0.weight"]
+    moved = (weight - after["encode_detection.0.weight"]).abs()
+    nonzero = weight.abs() > 1e-3
+    assert torch.allclose(moved[nonzero], torch.full_like(moved[nonzero], 5e-4), rtol=1e-3)
+
+
+def test_node_self_input_gives_isolated_detections_their_own_score() -> None:
+    # Two detections, no edges: without self input both get one constant score (Eq. 5).
+    torch.manual_seed(3)
+    features = torch.randn(2, 19)
+    empty_f = [torch.zeros(0, 15), torch.zeros(0, 11), torch.zeros(0, 3)]
+    empty_i = [torch.zeros(0, dtype=torch.int64)] * 4
+    for self_input, differ in ((False, False), (True, True)):
+        model = NmpNetwork(iterations=2, node_self_input=self_input).eval()
+        with torch.no_grad():
+            scores = model(features, *empty_f, *empty_i)[0]
+        assert bool(scores[0] != scores[1]) == differ
+    scripted = torch.jit.script(NmpNetwork(iterations=1, node_self_input=True))
+    assert scripted.node_self_input
+
+
+@pytest.fixture(scope="module")
+def scenes(tmp_path_factory) -> Path:
+    """A cluttered detector (as KITTI's PointRCNN: more false than true detections near objects)."""
+    folder = tmp_path_factory.mktemp("recipe")
+    cluttered = DetectorModel(false_positives_per_frame=12.0, persistent_false_positives=6)
+    for seed in range(3):
+        config = SceneConfig(duration_s=15.0, objects=20, detector=cluttered)
+        write_sequence(generate_scene(f"scene-{seed}", 700 + seed, config), folder / f"scene-{seed}.json")
+    return folder
+
+
+def recipe_arguments(folder: Path, *extra: str) -> argparse.Namespace:
+    parser = argparse.ArgumentParser()
+    add_graph_arguments(parser)
+    return parser.parse_args(["--sequences", str(folder), "--config", str(CONFIG), *extra])
+
+
+def test_default_training_graphs_carry_no_track_edge_shortcut(scenes) -> None:
+    """P(true | track edge) and P(true | no track edge) of the default recipe's training graphs
+    are within 0.15 of the heuristic tracker's inference graphs of the same scenes; the paper's
+    oracle-driven graphs are not (the shortcut this guards against)."""
+    import ogr3mot_py
+
+    files = sorted(scenes.glob("*.json"))
+    inference = shortcut_statistics(g for f in files for g in ogr3mot_py.generate_graphs(
+        str(f), str(CONFIG), ogr3mot_py.Augmentation(), driver="heuristic"))
+    default = shortcut_statistics(epoch_graphs(files, recipe_arguments(scenes), 0))
+    oracle = shortcut_statistics(epoch_graphs(files, recipe_arguments(scenes, "--driver", "oracle"), 0))
+    print(f"inference {inference}\ndefault {default}\noracle {oracle}")
+    assert abs(default.p_true_with_track_edge - inference.p_true_with_track_edge) <= 0.15
+    assert abs(default.p_true_without_track_edge - inference.p_true_without_track_edge) <= 0.15
+    assert oracle.p_true_with_track_edge - inference.p_true_with_track_edge > 0.15
+
+
+def test_drop_all_tracks_leaves_graphs_without_tracks_and_drivers_alternate(scenes) -> None:
+    import ogr3mot_py
+
+    path = str(sorted(scenes.glob("*.json"))[0])
+    emptied = ogr3mot_py.generate_graphs(path, str(CONFIG), ogr3mot_py.Augmentation(drop_all_tracks=1.0, seed=1))
+    assert all(len(g["track_gt"]) == 0 and len(g["label_track_edge"]) == 0 for g in emptied)
+    assert sum(len(g["detection_features"]) for g in emptied) > 0
+    # Off, the random sequence is untouched: the graphs equal those of a plain augmentation.
+    plain = ogr3mot_py.Augmentation(drop_track=0.3, seed=5)
+    same = ogr3mot_py.Augmentation(drop_track=0.3, seed=5, drop_all_tracks=0.0)
+    a, b = (ogr3mot_py.generate_graphs(path, str(CONFIG), x) for x in (plain, same))
+    assert [len(g["track_gt"]) for g in a] == [len(g["track_gt"]) for g in b]
+    mixed = recipe_arguments(scenes, "--driver", "oracle,heuristic", "--no-augmentation")
+    files = sorted(scenes.glob("*.json"))[:2]
+    by_file = [ogr3mot_py.generate_graphs(str(f), str(CONFIG), driver=d) for f, d in zip(files, ("oracle", "heuristic"))]
+    graphs = epoch_graphs(files, mixed, 0)
+    expected = [g for graphs_of_file in by_file for g in graphs_of_file]
+    assert [len(g["track_gt"]) for g in graphs] == [len(g["track_gt"]) for g in expected]
+    with pytest.raises(SystemExit, match="unknown driver"):
+        epoch_graphs(files, recipe_arguments(scenes, "--driver", "magic"), 0)
