@@ -37,10 +37,10 @@ TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   pnh_.param("tf_queue_size", tf_queue_size, tf_queue_size);
   pnh_.param("tf_timeout", tf_timeout_s_, tf_timeout_s_);
 
-  const PipelineConfig config = readPipelineConfig(pnh_);
-  tracker_ = std::make_unique<Tracker>(config.tracker, makePipelineClassifier(config, log_), log_);
+  config_ = readPipelineConfig(pnh_);
+  tracker_ = std::make_unique<Tracker>(config_.tracker, makePipelineClassifier(config_, log_), log_);
   ROS_INFO("ogr3mot tracker: classifier %s, fixed frame '%s', T = %zu",
-           config.classifier.c_str(), fixed_frame_.c_str(), config.tracker.window_frames);
+           config_.classifier.c_str(), fixed_frame_.c_str(), config_.tracker.window_frames);
 
   publisher_ = nh_.advertise<ogr3mot::Track3DArray>("tracks", 10);
   reset_service_ = pnh_.advertiseService("reset", &TrackerRos::onReset, this);
@@ -65,16 +65,36 @@ TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
 }
 
 TrackerRos::~TrackerRos() {
+  stopCallbacks();
+  std::size_t unprocessed = 0;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
   }
   wake_.notify_all();
   if (worker_.joinable()) worker_.join();
-  tf_filter_.reset();
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (pending_) countDrop("shutdown");
+    for (std::size_t k = 0; k < waiting_.size(); ++k) countDrop("shutdown");
+    unprocessed = (pending_ ? 1 : 0) + waiting_.size();
+  }
+  if (unprocessed > 0) {
+    ROS_WARN("ogr3mot tracker: stopped with %zu message(s) not tracked (counted as 'shutdown')",
+             unprocessed);
+  }
   // The tracker owns the classifier (libtorch/CUDA objects for nmp): released here, while the
   // nodelet is unloaded, never by a static destructor.
   tracker_.reset();
+}
+
+void TrackerRos::stopCallbacks() {
+  // Each shutdown/stop waits for a callback in progress, so none runs after this returns.
+  subscriber_.unsubscribe();
+  tf_filter_.reset();
+  expiry_timer_.stop();
+  diagnostics_timer_.stop();
+  reset_service_.shutdown();
 }
 
 void TrackerRos::countDrop(const std::string& reason) { ++drops_[reason]; }
@@ -165,6 +185,40 @@ void TrackerRos::process(const ogr3mot::Detection3DArray::ConstPtr& message) {
       return;
     }
   }
+  try {
+    track(message, fixed_from_sensor);
+    consecutive_errors_ = 0;
+  } catch (const std::exception& error) {  // torch, c10 and CUDA errors, bad_alloc, logic_error
+    onTrackerError(error.what());
+  } catch (...) {
+    onTrackerError("an exception of unknown type");
+  }
+}
+
+void TrackerRos::onTrackerError(const std::string& what) {
+  ++consecutive_errors_;
+  tracker_->reset();
+  const bool fall_back = consecutive_errors_ >= kMaxConsecutiveErrors && config_.classifier != "heuristic";
+  if (fall_back) {
+    PipelineConfig heuristic = config_;
+    heuristic.classifier = "heuristic";
+    tracker_ = std::make_unique<Tracker>(heuristic.tracker, makePipelineClassifier(heuristic, log_), log_);
+    consecutive_errors_ = 0;
+  }
+  const std::lock_guard<std::mutex> lock(mutex_);
+  countDrop("tracker_error");
+  last_error_ = what;
+  ROS_ERROR_THROTTLE(1.0, "ogr3mot tracker: tracking a frame failed, frame dropped and tracks "
+                     "reset: %s", what.c_str());
+  if (fall_back) {
+    classifier_fallback_ = true;
+    ROS_ERROR("ogr3mot tracker: classifier '%s' failed %d frames in a row: the heuristic "
+              "classifier runs from now on", config_.classifier.c_str(), kMaxConsecutiveErrors);
+  }
+}
+
+void TrackerRos::track(const ogr3mot::Detection3DArray::ConstPtr& message,
+                       const Eigen::Isometry3d& fixed_from_sensor) {
   Frame frame;
   frame.timestamp = message->header.stamp.toSec();
   frame.ego_pose = fixed_from_sensor;  // the sensor's position stands in for the ego's
@@ -204,6 +258,7 @@ void TrackerRos::process(const ogr3mot::Detection3DArray::ConstPtr& message) {
     return;
   }
   ++published_;
+  last_error_.clear();
   last_latency_s_ = latency;
   max_latency_s_ = std::max(max_latency_s_, latency);
   if (latency > deadline_s_) ++deadline_misses_;
@@ -219,7 +274,12 @@ void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
 
   std::uint64_t dropped = 0;
   for (const auto& [reason, count] : drops_) dropped += count;
-  if (last_latency_s_ > deadline_s_) {
+  if (classifier_fallback_) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR,
+                   "classifier '" + config_.classifier + "' failed: heuristic classifier running");
+  } else if (!last_error_.empty()) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "tracking failed: " + last_error_);
+  } else if (last_latency_s_ > deadline_s_) {
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "end-to-end latency over the deadline");
   } else if (dropped > 0) {
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "input messages dropped");
@@ -241,6 +301,8 @@ void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("deadline (s)", deadline_s_);
   status.add("deadline misses", deadline_misses_);
   status.add("tracker resets (time jumped back)", tracker_counters_.resets);
+  status.add("classifier", classifier_fallback_ ? std::string("heuristic (fallback)") : config_.classifier);
+  if (!last_error_.empty()) status.add("last error", last_error_);
   for (std::size_t r = 0; r < kNumRejectReasons; ++r) {
     const auto reason = static_cast<RejectReason>(r);
     const std::uint64_t count =

@@ -17,6 +17,7 @@
 #include <string>
 #include <thread>
 
+#include "ogr3mot/pipeline_config.h"
 #include "ogr3mot/tracker.h"
 #include "ros_log_sink.h"
 
@@ -34,11 +35,15 @@ namespace ogr3mot::ros {
 //   ~deadline (0.1 s)      end-to-end latency budget reported by the diagnostics
 // Every input message yields one output message or one counted drop reason. Work runs on its own
 // thread behind a queue of one: when tracking is slower than the input, the waiting message is
-// replaced by the newer one and counted as dropped.
+// replaced by the newer one and counted as dropped. A frame whose tracking throws (a model error,
+// CUDA out of memory, ...) is dropped as `tracker_error`, the tracker is reset and goes on; after
+// kMaxConsecutiveErrors such frames in a row the heuristic classifier takes over (diagnostics
+// ERROR), so a model that always throws cannot reset every frame.
 class TrackerRos {
  public:
   TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh);
   ~TrackerRos();
+  static constexpr int kMaxConsecutiveErrors = 3;
   TrackerRos(const TrackerRos&) = delete;
   TrackerRos& operator=(const TrackerRos&) = delete;
 
@@ -53,26 +58,23 @@ class TrackerRos {
   bool onReset(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
   void produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& status);
   void countDrop(const std::string& reason);
+  void track(const ogr3mot::Detection3DArray::ConstPtr& message,
+             const Eigen::Isometry3d& fixed_from_sensor);
+  void onTrackerError(const std::string& what);
+  void stopCallbacks();
 
   ::ros::NodeHandle nh_;
   ::ros::NodeHandle pnh_;
   std::string fixed_frame_;
   double deadline_s_ = 0.1;
-  RosLogSink log_;
-  std::unique_ptr<Tracker> tracker_;
-
-  tf2_ros::Buffer tf_buffer_;
-  tf2_ros::TransformListener tf_listener_;
-  message_filters::Subscriber<ogr3mot::Detection3DArray> subscriber_;
-  std::unique_ptr<tf2_ros::MessageFilter<ogr3mot::Detection3DArray>> tf_filter_;
-  ::ros::Publisher publisher_;
-  ::ros::ServiceServer reset_service_;
-  diagnostic_updater::Updater diagnostics_;
-  ::ros::Timer diagnostics_timer_;
-  ::ros::WallTimer expiry_timer_;
   double tf_timeout_s_ = 0.2;
+  RosLogSink log_;
+  PipelineConfig config_;  // kept for the heuristic fallback
+  std::unique_ptr<Tracker> tracker_;  // used by the worker thread only
+  int consecutive_errors_ = 0;        // worker thread only
 
-  // Guarded by mutex_: the queue of one, the reset request and all statistics.
+  // Guarded by mutex_: the queue of one, the reset request and all statistics. Declared before
+  // every ROS handle whose callbacks use them, so they outlive those callbacks.
   std::mutex mutex_;
   std::condition_variable wake_;
   ogr3mot::Detection3DArray::ConstPtr pending_;
@@ -93,6 +95,18 @@ class TrackerRos {
   std::uint64_t deadline_misses_ = 0;
   std::uint64_t received_at_last_report_ = 0;
   ::ros::WallTime last_report_ = ::ros::WallTime::now();
+  std::string last_error_;          // what the last failed frame threw ("" after a good frame)
+  bool classifier_fallback_ = false;  // the configured classifier failed: heuristic running
+
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  message_filters::Subscriber<ogr3mot::Detection3DArray> subscriber_;
+  std::unique_ptr<tf2_ros::MessageFilter<ogr3mot::Detection3DArray>> tf_filter_;
+  ::ros::Publisher publisher_;
+  ::ros::ServiceServer reset_service_;
+  diagnostic_updater::Updater diagnostics_;
+  ::ros::Timer diagnostics_timer_;
+  ::ros::WallTimer expiry_timer_;
 
   std::thread worker_;  // last: starts after everything it uses exists
 };

@@ -10,7 +10,17 @@ add_custom_command(
           --model ${SEGMENT_SUM_MODEL} --expected ${SEGMENT_SUM_EXPECTED}
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_segment_sum_model.py
   COMMENT "Scripting the TorchScript test fixture")
-add_custom_target(ogr3mot_test_fixtures DEPENDS ${SEGMENT_SUM_MODEL} ${SEGMENT_SUM_EXPECTED})
+# An NMP model that raises on graphs of more than 5 detections (the nodelet's fault test).
+set(THROWING_MODEL ${CMAKE_CURRENT_BINARY_DIR}/throwing_nmp.pt)
+add_custom_command(
+  OUTPUT ${THROWING_MODEL}
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_throwing_model.py
+          --model ${THROWING_MODEL}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_throwing_model.py
+          ${PROJECT_SOURCE_DIR}/scripts/ogr3mot_tools/nmp.py
+  COMMENT "Scripting the throwing NMP model fixture")
+add_custom_target(ogr3mot_test_fixtures
+                  DEPENDS ${SEGMENT_SUM_MODEL} ${SEGMENT_SUM_EXPECTED} ${THROWING_MODEL})
 
 function(ogr3mot_unit_test name)
   catkin_add_gtest(${name} unit/${name}.cpp)
@@ -41,7 +51,10 @@ add_dependencies(test_detection_filter_ros ${PROJECT_NAME}_generate_messages_cpp
 
 add_rostest_gtest(test_tracker_pipeline_ros ros/tracker_pipeline.test ros/test_tracker_pipeline.cpp)
 target_link_libraries(test_tracker_pipeline_ros ${catkin_LIBRARIES})
-add_dependencies(test_tracker_pipeline_ros ${PROJECT_NAME}_generate_messages_cpp ogr3mot_nodelets)
+add_dependencies(test_tracker_pipeline_ros ${PROJECT_NAME}_generate_messages_cpp ogr3mot_nodelets
+                 ogr3mot_test_fixtures)
+target_compile_definitions(test_tracker_pipeline_ros PRIVATE
+  OGR3MOT_THROWING_MODEL="${THROWING_MODEL}" OGR3MOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The shipped regression bag through the whole nodelet pipeline (heuristic and learned classifier).
 add_rostest(ros/bag_regression_heuristic.test DEPENDENCIES ogr3mot_nodelets)

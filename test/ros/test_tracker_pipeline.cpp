@@ -227,6 +227,65 @@ TEST(PipelineInProcess, TracksReachEveryConsumerWithoutACopy) {
   EXPECT_TRUE(loader.unload("/zero_copy_tracker"));
 }
 
+// A model that throws (here on frames of more than 5 detections; in the field a TorchScript
+// error, CUDA out of memory, ...) drops that frame as 'tracker_error' and resets the tracker;
+// after 3 failures in a row the heuristic classifier takes over. The manager (here: this test
+// process) survives.
+TEST(PipelineInProcess, AThrowingClassifierDropsFramesThenFallsBackToTheHeuristic) {
+  nodelet::Loader loader(false);
+  nodelet::M_string remappings{{"detections", "/fault_detections"}, {"tracks", "/fault_tracks"}};
+  ros::NodeHandle params("/fault_tracker");  // the nodelet's private namespace
+  params.setParam("fixed_frame", "odom");
+  params.setParam("config_file", std::string(OGR3MOT_SOURCE_DIR) + "/config/tracker.yaml");
+  params.setParam("classifier", "nmp");
+  params.setParam("model_path", OGR3MOT_THROWING_MODEL);
+  params.setParam("device", "cpu");
+  ASSERT_TRUE(loader.load("/fault_tracker", "ogr3mot/TrackerNodelet", remappings, {}));
+  ros::NodeHandle nh;
+  Inbox<ogr3mot::Track3DArray> tracks;
+  Inbox<diagnostic_msgs::DiagnosticArray> diagnostics;
+  ros::Subscriber sub = nh.subscribe("/fault_tracks", 20, &Inbox<ogr3mot::Track3DArray>::onMessage, &tracks);
+  ros::Subscriber diag = nh.subscribe("/diagnostics", 50,
+                                      &Inbox<diagnostic_msgs::DiagnosticArray>::onMessage, &diagnostics);
+  ros::Publisher pub = nh.advertise<ogr3mot::Detection3DArray>("/fault_detections", 10);
+  ASSERT_TRUE(waitFor([&] { return pub.getNumSubscribers() > 0 && sub.getNumPublishers() > 0; }, 20.0));
+  const ros::Time start = ros::Time::now();
+  const auto send = [&](int k, int cars) {
+    auto message = boost::make_shared<ogr3mot::Detection3DArray>();
+    message->header.stamp = start + ros::Duration(0.5 * k);
+    message->header.frame_id = "odom";
+    for (int n = 0; n < cars; ++n) message->detections.push_back(car(10.0, 5.0 * n));
+    pub.publish(message);
+    ros::WallDuration(0.3).sleep();  // one at a time: no queue_full drops
+  };
+  send(0, 2);
+  send(1, 2);
+  ASSERT_TRUE(waitFor([&] { return tracks.size() == 2; }, 10.0));
+  for (int k = 2; k < 5; ++k) send(k, 6);  // three failures in a row: no answers
+  for (int k = 5; k < 9; ++k) send(k, 6);  // the heuristic answers them, and tracks the cars
+  ASSERT_TRUE(waitFor([&] { return tracks.size() == 6; }, 10.0));
+  EXPECT_EQ(tracks.all().back()->tracks.size(), 6u);
+  // diagnostic_updater names the status after the process's node: this test's.
+  const std::string status_name = ros::this_node::getName().substr(1) + ": tracker";
+  const auto value = [&](const std::string& key) {
+    const auto received = diagnostics.all();
+    for (auto it = received.rbegin(); it != received.rend(); ++it) {
+      for (const auto& status : (*it)->status) {
+        if (status.name != status_name) continue;
+        for (const auto& entry : status.values) {
+          if (entry.key == key) return entry.value;
+        }
+      }
+    }
+    return std::string();
+  };
+  EXPECT_TRUE(waitFor([&] { return value("dropped: tracker_error") == "3" &&
+                                   value("messages published") == "6"; }, 5.0));
+  EXPECT_EQ(value("classifier"), "heuristic (fallback)");
+  EXPECT_EQ(value("messages received"), "9");
+  EXPECT_TRUE(loader.unload("/fault_tracker"));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
