@@ -18,6 +18,7 @@ graph:
 
 updater:
   matching: algorithm1          # algorithm1 (paper) | naive (ablation: newest-frame track edges) | mpn (baseline)
+  track_score: detection        # tracking_score from: detection (mean detector score) | classifier | geometric
   node_threshold: 0.5           # paper: active at >= 0.5
   edge_threshold: 0.5
   max_time_since_update: 1.5    # termination (paper: 3 steps at 2 Hz = 1.5 s)

@@ -34,6 +34,23 @@ class Section {
     }
   }
 
+  // A key whose value is one of the names of `choices`; `value` keeps its default when absent.
+  template <typename Enum>
+  void readChoice(const char* key, const std::map<std::string, Enum>& choices, Enum& value) {
+    std::string name;
+    for (const auto& [choice_name, choice] : choices) {
+      if (choice == value) name = choice_name;
+    }
+    read(key, name);
+    const auto found = choices.find(name);
+    if (found == choices.end()) {
+      std::string names;
+      for (const auto& choice : choices) names += (names.empty() ? "'" : ", '") + choice.first + "'";
+      fail(std::string("'") + key + "' must be one of " + names + ", not '" + name + "'");
+    }
+    value = found->second;
+  }
+
   template <int N>
   void readVector(const char* key, Eigen::Matrix<double, N, 1>& value) {
     std::vector<double> list;
@@ -145,17 +162,16 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   updater.read("max_time_since_update", tracker.updater.max_time_since_update);
   updater.read("max_candidates_per_frame", tracker.updater.max_candidates_per_frame);
   updater.read("seed", tracker.updater.seed);
-  const std::map<std::string, Matching> matchings = {
-      {"algorithm1", Matching::kAlgorithm1}, {"naive", Matching::kNaive}, {"mpn", Matching::kDetectionEdges}};
-  std::string matching;
-  for (const auto& [name, value] : matchings) {
-    if (value == tracker.updater.matching) matching = name;
-  }
-  updater.read("matching", matching);
-  if (!matchings.count(matching)) {
-    updater.fail("'matching' must be 'algorithm1', 'naive' or 'mpn', not '" + matching + "'");
-  }
-  tracker.updater.matching = matchings.at(matching);
+  updater.readChoice("matching",
+                     std::map<std::string, Matching>{{"algorithm1", Matching::kAlgorithm1},
+                                                     {"naive", Matching::kNaive},
+                                                     {"mpn", Matching::kDetectionEdges}},
+                     tracker.updater.matching);
+  updater.readChoice("track_score",
+                     std::map<std::string, TrackScore>{{"detection", TrackScore::kDetection},
+                                                       {"classifier", TrackScore::kClassifier},
+                                                       {"geometric", TrackScore::kGeometric}},
+                     tracker.updater.track_score);
   updater.finish();
 
   Section duplicates = root.child("cross_class_duplicates");

@@ -1,6 +1,7 @@
 #include "ogr3mot/track_updater.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
@@ -120,20 +121,22 @@ void TrackUpdater::assignDetections(const TrackingGraph& graph, const GraphScore
       used_[static_cast<std::size_t>(node)] = true;  // Algorithm 1, line 23
       if (graph.detection_frame[static_cast<std::size_t>(node)] != newest_slot) continue;
       const DetectionRef& ref = graph.detection_refs[static_cast<std::size_t>(node)];
-      updateTrack(t, window.detection(ref.frame_sequence, ref.index), ref, now);
+      updateTrack(t, window.detection(ref.frame_sequence, ref.index),
+                  scores.detection[static_cast<std::size_t>(node)], ref, now);
       assignment.updated = true;
     }
     assignments_.push_back(std::move(assignment));
   }
 }
 
-void TrackUpdater::updateTrack(std::size_t track, const Detection& detection, const DetectionRef& ref,
-                               double now) {
+void TrackUpdater::updateTrack(std::size_t track, const Detection& detection, float classifier_score,
+                               const DetectionRef& ref, double now) {
   bank_.update(track, detection);
   TrackRecord& record = records_[track];
   ++record.hits;
   record.last_update_time = now;
   record.detection_score_sum += detection.score;
+  record.classifier_score_sum += classifier_score;
   record.addGtVote(detection.gt_instance_id.value_or(-1));
   record.matched.push_back(ref);
 }
@@ -194,7 +197,8 @@ void TrackUpdater::assignByDetectionEdges(const TrackingGraph& graph, const Grap
     if (best >= 0) {
       used_[static_cast<std::size_t>(best)] = true;
       const DetectionRef& ref = graph.detection_refs[static_cast<std::size_t>(best)];
-      updateTrack(t, window.detection(ref.frame_sequence, ref.index), ref, now);
+      updateTrack(t, window.detection(ref.frame_sequence, ref.index),
+                  scores.detection[static_cast<std::size_t>(best)], ref, now);
       assignment.nodes = {best};
       assignment.updated = true;
     }
@@ -253,7 +257,10 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
       used_[static_cast<std::size_t>(preliminary_nodes[r])] = true;
       const DetectionRef& earlier = graph.detection_refs[preliminary_nodes[r]];
       const DetectionRef& newest = graph.detection_refs[best];
-      addTrack(window, newest, earlier, previous_frame.timestamp, now);
+      addTrack(window, newest, earlier,
+               scores.detection[static_cast<std::size_t>(best)] +
+                   scores.detection[static_cast<std::size_t>(preliminary_nodes[r])],
+               previous_frame.timestamp, now);
     }
   }
 
@@ -265,7 +272,8 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
 }
 
 void TrackUpdater::addTrack(const FrameWindow& window, const DetectionRef& newest_ref,
-                            const DetectionRef& earlier_ref, double earlier_time, double now) {
+                            const DetectionRef& earlier_ref, float classifier_score_sum,
+                            double earlier_time, double now) {
   const Detection& newest = window.detection(newest_ref.frame_sequence, newest_ref.index);
   const Detection& earlier = window.detection(earlier_ref.frame_sequence, earlier_ref.index);
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
@@ -282,6 +290,7 @@ void TrackUpdater::addTrack(const FrameWindow& window, const DetectionRef& newes
   record.last_update_time = now;
   record.hits = 2;
   record.detection_score_sum = earlier.score + newest.score;
+  record.classifier_score_sum = classifier_score_sum;
   record.history.push_back({earlier_ref.frame_sequence, earlier.box});
   record.matched = {earlier_ref, newest_ref};
   record.predicted = newest.box;
@@ -329,7 +338,14 @@ Track TrackUpdater::snapshot(std::size_t index, double now) const {
   track.age = now - record.birth_time;
   track.time_since_update = now - record.last_update_time;
   track.hits = record.hits;
-  const double mean_score = record.hits > 0 ? record.detection_score_sum / record.hits : 0.0;
+  const double hits = std::max<double>(1.0, record.hits);
+  const double detection_mean = record.detection_score_sum / hits;
+  const double classifier_mean = record.classifier_score_sum / hits;
+  double mean_score = detection_mean;
+  if (config_.track_score == TrackScore::kClassifier) mean_score = classifier_mean;
+  if (config_.track_score == TrackScore::kGeometric) {
+    mean_score = std::sqrt(std::max(0.0, detection_mean) * classifier_mean);
+  }
   track.tracking_score =
       mean_score * std::max(0.0, 1.0 - track.time_since_update / config_.max_time_since_update);
   track.position_covariance = state.covariance.block<3, 3>(kX, kX);

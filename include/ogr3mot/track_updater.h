@@ -21,6 +21,11 @@ namespace ogr3mot {
 // detections and takes the newest-frame detection with the most active detection edges to them.
 enum class Matching { kAlgorithm1, kNaive, kDetectionEdges };
 
+// The output tracking_score (what AMOTA ranks tracks by), from the track's matched detections:
+// the mean detector score (kDetection), the mean node probability of the classifier
+// (kClassifier), or the geometric mean of the two (kGeometric).
+enum class TrackScore { kDetection, kClassifier, kGeometric };
+
 struct TrackUpdaterConfig {
   Matching matching = Matching::kAlgorithm1;
   // Sec. 3.2: elements with probability >= 0.5 are active.
@@ -33,6 +38,7 @@ struct TrackUpdaterConfig {
   // detections behind its most probable active track edges.
   std::size_t max_candidates_per_frame = 6;
   std::uint32_t seed = 0;  // for Algorithm 1's random tie-break
+  TrackScore track_score = TrackScore::kDetection;
   KalmanConfig kalman;
 };
 
@@ -67,8 +73,9 @@ class TrackUpdater {
   std::size_t lastTerminated() const { return last_terminated_; }
   std::size_t lastInitialised() const { return last_initialised_; }
 
-  // Snapshot of a track for output. tracking_score = mean score of its matched detections, scaled
-  // down linearly with the time since its last update (1 when updated in the newest frame).
+  // Snapshot of a track for output. tracking_score = the mean of config's track_score over its
+  // matched detections, scaled down linearly with the time since its last update (1 when updated
+  // in the newest frame).
   Track snapshot(std::size_t index, double now) const;
 
  private:
@@ -83,13 +90,14 @@ class TrackUpdater {
                         const FrameWindow& window);
   void assignByDetectionEdges(const TrackingGraph& graph, const GraphScores& scores,
                               const FrameWindow& window, const std::vector<std::size_t>& order);
-  void updateTrack(std::size_t track, const Detection& detection, const DetectionRef& ref, double now);
+  void updateTrack(std::size_t track, const Detection& detection, float classifier_score,
+                   const DetectionRef& ref, double now);
   void initialiseTracks(const TrackingGraph& graph, const GraphScores& scores,
                         const FrameWindow& window);
   void terminateTracks(double now);
   void recordPosteriors(const FrameWindow& window);
   void addTrack(const FrameWindow& window, const DetectionRef& newest, const DetectionRef& earlier,
-                double earlier_time, double now);
+                float classifier_score_sum, double earlier_time, double now);
 
   TrackUpdaterConfig config_;
   KalmanBank bank_;

@@ -85,6 +85,9 @@ TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
   const std::string loop = write("loop.yaml", "extends: loop.yaml\n");
   EXPECT_NE(errorOf(loop).find("cycle"), std::string::npos);
   const std::string matching = write("matching.yaml", "updater:\n  matching: hungarian\n");
-  EXPECT_NE(errorOf(matching).find("'matching' must be 'algorithm1', 'naive' or 'mpn', not 'hungarian'"),
+  EXPECT_NE(errorOf(matching).find("'matching' must be one of 'algorithm1', 'mpn', 'naive', not 'hungarian'"),
+            std::string::npos);
+  const std::string track_score = write("score.yaml", "updater:\n  track_score: best\n");
+  EXPECT_NE(errorOf(track_score).find("'track_score' must be one of 'classifier', 'detection', 'geometric'"),
             std::string::npos);
 }

@@ -66,6 +66,31 @@ TEST(Tracker, InitialisationTakesTwoStepsAndEstimatesVelocityFromThePositions) {
   EXPECT_TRUE(tracker.updater().preliminary().empty());
 }
 
+// Node probability 0.6 for every detection, every edge active.
+class NodeProbabilityClassifier : public AllActiveClassifier {
+ public:
+  using Classifier::classify;
+  void classify(const TrackingGraph& graph, GraphScores& scores) override {
+    AllActiveClassifier::classify(graph, scores);
+    scores.detection.assign(graph.numDetections(), 0.6F);
+  }
+};
+
+TEST(Tracker, TrackScoreIsTheMeanDetectorScoreTheClassifierProbabilityOrTheirGeometricMean) {
+  for (const auto& [kind, expected] : {std::pair{TrackScore::kDetection, 0.8},
+                                       std::pair{TrackScore::kClassifier, 0.6},
+                                       std::pair{TrackScore::kGeometric, std::sqrt(0.8 * 0.6)}}) {
+    TrackerConfig config = config2Hz();
+    config.updater.track_score = kind;
+    SilentSink sink;
+    Tracker tracker(config, std::make_unique<NodeProbabilityClassifier>(), sink);
+    for (int k = 0; k < 4; ++k) tracker.step(makeFrame(0.5 * k, {car(1.0 * k, 0.0, 1)}));
+    ASSERT_EQ(tracker.tracks().size(), 1u);
+    EXPECT_EQ(tracker.tracks()[0].hits, 4u);
+    EXPECT_NEAR(tracker.tracks()[0].tracking_score, expected, 1e-6);
+  }
+}
+
 TEST(Tracker, UnconfirmedPreliminariesAndInactiveDetectionsMakeNoTrack) {
   SilentSink sink;
   Tracker tracker(config2Hz(), std::make_unique<OracleClassifier>(), sink);
