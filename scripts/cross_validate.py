@@ -11,11 +11,14 @@ Everything is cached under --out/<name>/: a call that finds a model or a score s
 The fold splits are written into the dataroot's splits.json (cv<folds>_<k>_train / _heldout),
 which both train.py and the devkit read.
 
-Examples (KITTI, after scripts/convert_kitti.py):
+Examples (KITTI, after scripts/convert_kitti.py; the third scores recipe new_L2's models with
+another tracking config):
   D="--sequences /tmp/kitti/sequences --dataroot /tmp/kitti/nuscenes --version v1.0-kitti \\
      --train-split kitti_train --config config/tracker_kitti.yaml --out /tmp/cv"
   scripts/cross_validate.py $D --name new_L2 --seeds 0,1 -- --iterations 2
   scripts/cross_validate.py $D --name simpletrack --tracker simpletrack
+  scripts/cross_validate.py $D --name new_L2_classifier_score --models-of new_L2 --seeds 0,1 \
+      --track-config my_track_score.yaml
 Everything after -- goes to train.py. Needs the bindings (ogr3mot_py) on PYTHONPATH."""
 import argparse
 import json
@@ -55,7 +58,7 @@ def score(args: argparse.Namespace, split: str, tracker: str, out: Path, model: 
     if not metrics.exists():
         command = [sys.executable, str(SCRIPTS / "benchmark_tracking.py"), "--sequences", str(args.sequences),
                    "--dataroot", str(args.dataroot), "--version", args.version, "--split", split,
-                   "--config", str(args.config), "--trackers", tracker, "--jobs", "1", "--out", str(out)]
+                   "--config", str(args.track_config or args.config), "--trackers", tracker, "--jobs", "1", "--out", str(out)]
         if model is not None:
             command += ["--model", str(model)]
         run(command)
@@ -78,6 +81,10 @@ def main() -> int:
                         help="ogr3mot-nmp trains a model per fold and seed; any other row of "
                              "benchmark_tracking.py (simpletrack, ogr3mot-heuristic, ...) is only scored")
     parser.add_argument("--name", required=True, help="name of the recipe (cache folder under --out)")
+    parser.add_argument("--track-config", type=Path, default=None,
+                        help="pipeline YAML for tracking only (default: --config), e.g. other thresholds or "
+                             "track score; with --models-of, the models of another recipe are tracked with it")
+    parser.add_argument("--models-of", default=None, help="use the (cached) models of this recipe name")
     parser.add_argument("--out", type=Path, required=True, help="cache of models and scores")
     args = parser.parse_args(argv)
 
@@ -91,7 +98,9 @@ def main() -> int:
         for k, split in enumerate(held_out):
             model = None
             if learned:
-                model = folder / f"fold{k}_s{seed}.pt"
+                model = args.out / (args.models_of or args.name) / f"fold{k}_s{seed}.pt"
+                if not model.exists() and args.models_of:
+                    raise SystemExit(f"{model} does not exist: run recipe {args.models_of} first")
                 if not model.exists():
                     run([sys.executable, str(SCRIPTS / "train.py"), "--sequences", str(args.sequences),
                          "--split", split.replace("_heldout", "_train"), "--splits-file", str(splits_file),

@@ -1,14 +1,18 @@
 #include "ogr3mot/pipeline_config.h"
 
-#include <map>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
+#include <sstream>
 
 namespace ogr3mot {
 
 namespace {
+
+constexpr double kMaxNoise = 1e6;  // any Kalman noise entry above this is a typo, not a model
 
 // Typed access to one YAML mapping that remembers which keys were read, so leftovers (typos)
 // can be reported.
@@ -31,6 +35,18 @@ class Section {
       value = node_[key].as<T>();
     } catch (const YAML::Exception&) {
       fail(std::string("'") + key + "' has the wrong type");
+    }
+  }
+
+  // A number that must be finite and within [low, high] (the documented range of the key).
+  template <typename T>
+  void readInRange(const char* key, T& value, T low, T high) {
+    read(key, value);
+    const double v = static_cast<double>(value);
+    if (!std::isfinite(v) || v < static_cast<double>(low) || v > static_cast<double>(high)) {
+      std::ostringstream problem;
+      problem << "'" << key << "' must be within [" << low << ", " << high << "], not " << value;
+      fail(problem.str());
     }
   }
 
@@ -124,6 +140,14 @@ void loadKalmanNoise(const std::string& path, KalmanConfig& config) {
     section.readVector<kStateDim>("process_per_second", noise.process_per_second);
     section.readVector<kBoxMeasurementDim>("box_measurement", noise.box_measurement);
     section.readVector<2>("velocity_measurement", noise.velocity_measurement);
+    for (const auto& [key, values] : {std::pair<const char*, Eigen::VectorXd>{"initial", noise.initial},
+                                      {"process_per_second", noise.process_per_second},
+                                      {"box_measurement", noise.box_measurement},
+                                      {"velocity_measurement", noise.velocity_measurement}}) {
+      if (!values.allFinite() || (values.array() <= 0.0).any() || (values.array() > kMaxNoise).any()) {
+        section.fail(std::string("'") + key + "' needs finite values in (0, 1e6]");
+      }
+    }
   });
   classes.finish();
   root.finish();
@@ -140,15 +164,16 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   root.read("extends", base);
   if (!base.empty()) applyPipelineFile(besideFile(path, base), config, depth + 1);
   const std::string previous_model = config.model_path;
-  root.read("window_frames", tracker.window_frames);
-  root.read("reset_on_jump_back", tracker.reset_on_jump_back);
+  // Ranges (docs/parameters.md): window_frames and max_candidates_per_frame bound Algorithm 1's
+  // exhaustive search, whose cost grows exponentially with both.
+  root.readInRange<std::size_t>("window_frames", tracker.window_frames, 1, 12);
+  root.readInRange("reset_on_jump_back", tracker.reset_on_jump_back, 0.0, 3600.0);
   root.read("output_coasting_tracks", tracker.output_coasting_tracks);
-  root.read("min_score", tracker.validator.min_score);
+  root.readInRange("min_score", tracker.validator.min_score, 0.0, 1.0);
   root.read("classifier", config.classifier);
   root.read("model_path", config.model_path);
   root.read("device", config.device);
   if (config.model_path != previous_model) config.model_path = besideFile(path, config.model_path);
-  if (tracker.window_frames < 1) root.fail("'window_frames' must be at least 1");
 
   Section graph = root.child("graph");
   graph.read("use_velocity", tracker.graph.use_velocity);
@@ -157,10 +182,10 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   graph.finish();
 
   Section updater = root.child("updater");
-  updater.read("node_threshold", tracker.updater.node_threshold);
-  updater.read("edge_threshold", tracker.updater.edge_threshold);
-  updater.read("max_time_since_update", tracker.updater.max_time_since_update);
-  updater.read("max_candidates_per_frame", tracker.updater.max_candidates_per_frame);
+  updater.readInRange("node_threshold", tracker.updater.node_threshold, 0.0F, 1.0F);
+  updater.readInRange("edge_threshold", tracker.updater.edge_threshold, 0.0F, 1.0F);
+  updater.readInRange("max_time_since_update", tracker.updater.max_time_since_update, 1e-3, 60.0);
+  updater.readInRange<std::size_t>("max_candidates_per_frame", tracker.updater.max_candidates_per_frame, 1, 8);
   updater.read("seed", tracker.updater.seed);
   updater.readChoice("matching",
                      std::map<std::string, Matching>{{"algorithm1", Matching::kAlgorithm1},
@@ -176,19 +201,19 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
 
   Section duplicates = root.child("cross_class_duplicates");
   duplicates.read("suppress", tracker.duplicates.enabled);
-  duplicates.read("max_distance", tracker.duplicates.max_distance);
+  duplicates.readInRange("max_distance", tracker.duplicates.max_distance, 0.0, 100.0);
   duplicates.finish();
 
   Section heuristic = root.child("heuristic");
-  heuristic.read("min_active_score", config.heuristic.min_active_score);
+  heuristic.readInRange("min_active_score", config.heuristic.min_active_score, 0.0, 1.0);
   heuristic.finish();
 
   Section classes = root.child("classes");
   classes.forEachClass([&](ObjectClass object_class, Section& section) {
     ClassGate& gate = tracker.graph.gates[classIndex(object_class)];
-    section.read("max_speed", gate.max_speed);
-    section.read("detection_margin", gate.detection_margin);
-    section.read("track_edge_gate", gate.track_edge_gate);
+    section.readInRange("max_speed", gate.max_speed, 0.0, 100.0);         // m/s
+    section.readInRange("detection_margin", gate.detection_margin, 0.0, 50.0);  // m
+    section.readInRange("track_edge_gate", gate.track_edge_gate, 0.0, 50.0);    // m
   });
   classes.finish();
 

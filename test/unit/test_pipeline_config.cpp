@@ -2,6 +2,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "ogr3mot/pipeline_config.h"
 
@@ -86,6 +89,22 @@ TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
   EXPECT_NE(errorOf(loop).find("cycle"), std::string::npos);
   const std::string matching = write("matching.yaml", "updater:\n  matching: hungarian\n");
   EXPECT_NE(errorOf(matching).find("'matching' must be one of 'algorithm1', 'mpn', 'naive', not 'hungarian'"),
+            std::string::npos);
+  // Values that parse but would corrupt results or hang the search are refused with their range.
+  for (const auto& [yaml, message] : std::vector<std::pair<std::string, std::string>>{
+           {"window_frames: 40\n", "'window_frames' must be within [1, 12], not 40"},
+           {"updater:\n  max_candidates_per_frame: 100\n", "'max_candidates_per_frame' must be within [1, 8]"},
+           {"updater:\n  node_threshold: .nan\n", "'node_threshold' must be within [0, 1], not nan"},
+           {"updater:\n  edge_threshold: -0.1\n", "'edge_threshold' must be within [0, 1]"},
+           {"updater:\n  max_time_since_update: -1\n", "'max_time_since_update' must be within"},
+           {"min_score: 2\n", "'min_score' must be within [0, 1], not 2"},
+           {"classes:\n  car: {track_edge_gate: -3}\n", "'track_edge_gate' must be within [0, 50]"},
+           {"classes:\n  car: {max_speed: 1e308}\n", "'max_speed' must be within [0, 100]"}}) {
+    EXPECT_NE(errorOf(write("range.yaml", yaml)).find(message), std::string::npos) << yaml;
+  }
+  write("nan_noise.yaml", "classes:\n  car:\n    velocity_measurement: [.nan, 1]\n");
+  const std::string bad_variance = write("noise_nan_user.yaml", "kalman_noise_file: nan_noise.yaml\n");
+  EXPECT_NE(errorOf(bad_variance).find("'velocity_measurement' needs finite values in (0, 1e6]"),
             std::string::npos);
   const std::string track_score = write("score.yaml", "updater:\n  track_score: best\n");
   EXPECT_NE(errorOf(track_score).find("'track_score' must be one of 'classifier', 'detection', 'geometric'"),
