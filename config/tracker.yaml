@@ -6,6 +6,10 @@ window_frames: 3              # T, frames in the graph (paper: 3)
 reset_on_jump_back: 1.0       # a frame this much older than the last resets the tracker
 output_coasting_tracks: true  # also report tracks not matched in the newest frame (docs/benchmarks.md)
 min_score: 0.0                # detections below this score never reach the graph
+validator:                    # implausible detections are rejected (counted: out_of_bounds)
+  max_range: 500.0            # m from the ego
+  max_box_size: 50.0          # m, any box dimension
+  max_speed: 100.0            # m/s, detector velocity
 
 classifier: heuristic         # heuristic | oracle (needs ground truth) | nmp
 model_path: ""                # TorchScript model for nmp (relative to this file)

@@ -13,6 +13,7 @@ std::string_view rejectReasonName(RejectReason reason) {
     case RejectReason::kBelowMinScore: return "below_min_score";
     case RejectReason::kUnknownClass: return "unknown_class";
     case RejectReason::kCrossClassDuplicate: return "cross_class_duplicate";
+    case RejectReason::kOutOfBounds: return "out_of_bounds";
   }
   return "unknown_reason";
 }
@@ -31,7 +32,8 @@ std::uint64_t RejectionCounter::total() const {
   return sum;
 }
 
-std::optional<RejectReason> DetectionValidator::check(const Detection& detection) const {
+std::optional<RejectReason> DetectionValidator::check(const Detection& detection,
+                                                      const Eigen::Vector3d& ego) const {
   const Box3D& box = detection.box;
   const bool finite = box.center.allFinite() && std::isfinite(box.width) &&
                       std::isfinite(box.length) && std::isfinite(box.height) &&
@@ -42,15 +44,20 @@ std::optional<RejectReason> DetectionValidator::check(const Detection& detection
     return RejectReason::kNonPositiveSize;
   }
   if (detection.score < 0.0 || detection.score > 1.0) return RejectReason::kScoreOutOfRange;
+  // Written as !(x <= bound), so a non-finite ego position rejects too.
+  const bool in_bounds = (box.center - ego).norm() <= config_.max_range &&
+                         std::max({box.width, box.length, box.height}) <= config_.max_box_size &&
+                         (!detection.has_velocity || detection.velocity.norm() <= config_.max_speed);
+  if (!in_bounds) return RejectReason::kOutOfBounds;
   if (detection.score < config_.min_score) return RejectReason::kBelowMinScore;
   return std::nullopt;
 }
 
-std::size_t DetectionValidator::filter(std::vector<Detection>& detections,
-                                       RejectionCounter& counter) const {
+std::size_t DetectionValidator::filter(std::vector<Detection>& detections, RejectionCounter& counter,
+                                       const Eigen::Vector3d& ego) const {
   const auto first_removed =
       std::remove_if(detections.begin(), detections.end(), [&](const Detection& detection) {
-        const std::optional<RejectReason> reason = check(detection);
+        const std::optional<RejectReason> reason = check(detection, ego);
         if (reason) counter.add(*reason);
         return reason.has_value();
       });

@@ -175,6 +175,12 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   root.read("device", config.device);
   if (config.model_path != previous_model) config.model_path = besideFile(path, config.model_path);
 
+  Section validator = root.child("validator");
+  validator.readInRange("max_range", tracker.validator.max_range, 1.0, 1e4);
+  validator.readInRange("max_box_size", tracker.validator.max_box_size, 0.1, 1e3);
+  validator.readInRange("max_speed", tracker.validator.max_speed, 0.0, 1e3);
+  validator.finish();
+
   Section graph = root.child("graph");
   graph.read("use_velocity", tracker.graph.use_velocity);
   graph.read("track_edges_same_class_only", tracker.graph.track_edges_same_class_only);

@@ -65,7 +65,7 @@ FrameOutcome Tracker::step(const Frame& frame) {
   validated_.timestamp = frame.timestamp;
   validated_.ego_pose = frame.ego_pose;
   validated_.detections.assign(frame.detections.begin(), frame.detections.end());
-  validator_.filter(validated_.detections, counters_.detections);
+  validator_.filter(validated_.detections, counters_.detections, frame.ego_pose.translation());
   duplicates_.suppress(validated_.detections, counters_.detections);
 
   const Clock::time_point build_start = Clock::now();

@@ -19,9 +19,10 @@ enum class RejectReason : std::uint8_t {
   kBelowMinScore = 3,    // valid, but below the configured minimum score
   kUnknownClass = 4,     // label is not a tracked class (counted where labels are parsed)
   kCrossClassDuplicate = 5,  // the same object also detected as another, higher-scored class
+  kOutOfBounds = 6,  // finite but implausible: too far from the ego, too large or too fast
 };
 
-inline constexpr std::size_t kNumRejectReasons = 6;
+inline constexpr std::size_t kNumRejectReasons = 7;
 
 std::string_view rejectReasonName(RejectReason reason);
 
@@ -37,8 +38,13 @@ class RejectionCounter {
   std::array<std::uint64_t, kNumRejectReasons> counts_{};
 };
 
+// Bounds of plausible input (docs/reliability.md): one detection at 1e6 m would move the graph
+// centre (the mean of all detections, Sec. 3.1) and change every other detection's features.
 struct DetectionValidatorConfig {
   double min_score = 0.0;
+  double max_range = 500.0;    // m, 3D distance of the box centre from the ego
+  double max_box_size = 50.0;  // m, each of width, length and height
+  double max_speed = 100.0;    // m/s, detector velocity
 };
 
 // Decides, per detection, whether it is fit for tracking. Bad input never throws: it is dropped and
@@ -47,12 +53,15 @@ class DetectionValidator {
  public:
   explicit DetectionValidator(DetectionValidatorConfig config = {}) : config_(config) {}
 
-  // std::nullopt when the detection is usable, otherwise the first reason it is not.
-  std::optional<RejectReason> check(const Detection& detection) const;
+  // std::nullopt when the detection is usable, otherwise the first reason it is not. `ego` is
+  // the ego position in the detection's frame (max_range is measured from it).
+  std::optional<RejectReason> check(const Detection& detection,
+                                    const Eigen::Vector3d& ego = Eigen::Vector3d::Zero()) const;
 
   // Removes unusable detections in place, adding each rejection to counter; returns how many
   // were removed. Keeps the order of the remaining detections.
-  std::size_t filter(std::vector<Detection>& detections, RejectionCounter& counter) const;
+  std::size_t filter(std::vector<Detection>& detections, RejectionCounter& counter,
+                     const Eigen::Vector3d& ego = Eigen::Vector3d::Zero()) const;
 
   const DetectionValidatorConfig& config() const { return config_; }
 

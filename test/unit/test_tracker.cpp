@@ -240,13 +240,20 @@ TEST(Tracker, BadDetectionsAreDroppedAndCountedWhileTheRestIsTracked) {
   Detection flat_car = car(5.0, 5.0, 3);
   flat_car.box.height = 0.0;
   Detection bad_score = car(9.0, 9.0, 4, 7.5);
-  tracker.step(makeFrame(0.0, {car(0.0, 0.0, 1), nan_car, flat_car, bad_score}));
+  Detection far_car = car(1e6, 0.0, 5);
+  Detection huge_car = car(20.0, 0.0, 6);
+  huge_car.box.length = 1e308;
+  Detection fast_car = car(30.0, 0.0, 7);
+  fast_car.has_velocity = true;
+  fast_car.velocity.x() = 1e5;
+  tracker.step(makeFrame(0.0, {car(0.0, 0.0, 1), nan_car, flat_car, bad_score, far_car, huge_car, fast_car}));
   tracker.step(makeFrame(0.5, {nan_car, car(1.0, 0.0, 1)}));
   tracker.step(makeFrame(1.0, {}));  // an empty frame is a valid frame
   tracker.step(makeFrame(1.5, {car(3.0, 0.0, 1)}));
   EXPECT_EQ(tracker.counters().detections.count(RejectReason::kNonFinite), 2u);
   EXPECT_EQ(tracker.counters().detections.count(RejectReason::kNonPositiveSize), 1u);
   EXPECT_EQ(tracker.counters().detections.count(RejectReason::kScoreOutOfRange), 1u);
+  EXPECT_EQ(tracker.counters().detections.count(RejectReason::kOutOfBounds), 3u);
   ASSERT_EQ(tracker.tracks().size(), 1u);
   EXPECT_EQ(tracker.tracks()[0].hits, 3u);
   EXPECT_EQ(tracker.counters().frames_tracked, 4u);
