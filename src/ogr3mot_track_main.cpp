@@ -1,6 +1,7 @@
 // ogr3mot_track: the offline tracker. Sequence files in, one nuScenes tracking results JSON out,
 // scenes tracked in parallel, per-stage timing at the end (the stages of the paper's Table 4).
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -70,7 +71,9 @@ Options parseOptions(int argc, char** argv) {
       options.timing = line.value();
     } else if (arg == "--jobs") {
       const double jobs = line.number();
-      if (jobs < 1) line.fail("--jobs must be a positive number");
+      if (!(jobs >= 1 && jobs <= 1024 && jobs == std::floor(jobs))) {
+        line.fail("--jobs must be a whole number from 1 to 1024");
+      }
       options.jobs = static_cast<unsigned>(jobs);
     } else if (arg == "--quiet") {
       options.quiet = true;
@@ -181,7 +184,9 @@ void printTiming(const std::vector<SceneResult>& results, double wall_s, const O
         {"wall_s", wall_s},
         {"rejected_detections", rejected},
     };
-    std::ofstream(options.timing) << timing.dump(2) << '\n';
+    std::ofstream out(options.timing);
+    out << timing.dump(2) << '\n';
+    if (!out) throw std::runtime_error(options.timing + ": cannot write the timing summary");
   }
 }
 
@@ -197,6 +202,7 @@ int main(int argc, char** argv) {
     StderrLogSink log(LogLevel::kWarn);
     makePipelineClassifier(config, log);  // fail on a bad classifier or model before any work
     const std::vector<std::string> files = sequenceFiles(options.inputs);
+    TrackingResultsWriter writer(options.output);  // an unwritable output fails before any work
 
     std::vector<SceneResult> results(files.size());
     std::atomic<std::size_t> next{0};
@@ -223,7 +229,6 @@ int main(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     int failed = 0;
-    TrackingResultsWriter writer(options.output);
     for (std::size_t i = 0; i < files.size(); ++i) {
       if (!results[i].error.empty()) {
         std::cerr << "\nogr3mot_track: " << results[i].error << '\n';

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <unordered_map>
 
 namespace ogr3mot {
@@ -140,10 +141,14 @@ Sequence readSequence(const std::string& path) {
   if (!frames.is_array()) top.fail("'frames' must be a list");
   sequence.frames.reserve(frames.size());
   double last_timestamp = -std::numeric_limits<double>::infinity();
+  std::set<std::string> sample_tokens;
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const RecordReader frame_reader(path, "frames[" + std::to_string(f) + "]", frames[f]);
     SequenceFrame frame;
     frame.sample_token = frame_reader.text("sample_token");
+    if (!sample_tokens.insert(frame.sample_token).second) {
+      frame_reader.fail("sample_token '" + frame.sample_token + "' appears twice");
+    }
     frame.frame.timestamp = frame_reader.number("timestamp");
     if (frame.frame.timestamp <= last_timestamp) frame_reader.fail("timestamps must increase");
     last_timestamp = frame.frame.timestamp;

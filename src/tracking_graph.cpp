@@ -2,6 +2,18 @@
 
 namespace ogr3mot {
 
+std::size_t GraphScores::replaceInvalid() {
+  std::size_t replaced = 0;
+  for (std::vector<float>* scores : {&detection, &detection_edge, &track_edge}) {
+    for (float& score : *scores) {
+      if (score >= 0.0F && score <= 1.0F) continue;  // false for NaN too
+      score = 0.0F;
+      ++replaced;
+    }
+  }
+  return replaced;
+}
+
 void TrackingGraph::clear() {
   num_frames = 0;
   detection_features.clear();

@@ -22,6 +22,9 @@ TrackingResultsWriter::~TrackingResultsWriter() {
 
 void TrackingResultsWriter::addSample(const std::string& sample_token, const std::string& scene,
                                       const std::vector<Track>& tracks) {
+  if (!tokens_.insert(sample_token).second) {
+    throw std::runtime_error(path_ + ": sample " + sample_token + " given twice (scene " + scene + ")");
+  }
   std::vector<const Track*> ranked;
   ranked.reserve(tracks.size());
   for (const Track& track : tracks) ranked.push_back(&track);

@@ -51,6 +51,7 @@ struct TrackerCounters {
   std::uint64_t frames_tracked = 0;
   std::uint64_t frames_rejected_out_of_order = 0;
   std::uint64_t resets = 0;
+  std::uint64_t invalid_scores = 0;  // classifier outputs that were not probabilities (set to 0)
   RejectionCounter detections;  // detections dropped by the validator, by reason
 };
 

@@ -86,6 +86,10 @@ struct GraphScores {
   std::vector<float> detection;       // N_D
   std::vector<float> detection_edge;  // E_DD
   std::vector<float> track_edge;      // E_TD
+
+  // Sets every score that is not a probability (NaN, inf, outside [0, 1]: a broken model) to 0,
+  // i.e. inactive; returns how many there were.
+  std::size_t replaceInvalid();
 };
 
 }  // namespace ogr3mot

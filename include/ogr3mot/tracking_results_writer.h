@@ -1,6 +1,7 @@
 #pragma once
 
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,8 @@ class TrackingResultsWriter {
   TrackingResultsWriter(const TrackingResultsWriter&) = delete;
   TrackingResultsWriter& operator=(const TrackingResultsWriter&) = delete;
 
-  // tracking_id is "<scene>_<track id>", unique over the whole submission.
+  // tracking_id is "<scene>_<track id>", unique over the whole submission. A sample token given
+  // twice (two scenes claiming one sample) is a std::runtime_error: the devkit would take either.
   void addSample(const std::string& sample_token, const std::string& scene,
                  const std::vector<Track>& tracks);
   void close();
@@ -33,6 +35,7 @@ class TrackingResultsWriter {
   std::size_t max_boxes_;
   std::size_t samples_ = 0;
   std::size_t dropped_ = 0;
+  std::set<std::string> tokens_;
   bool closed_ = false;
 };
 

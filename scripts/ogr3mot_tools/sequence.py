@@ -144,9 +144,13 @@ def read_sequence(path: str | Path) -> Sequence:
     if not isinstance(frames, list):
         top.fail("'frames' must be a list")
     last_timestamp = -math.inf
+    sample_tokens: set = set()
     for f, raw in enumerate(frames):
         record = _Record(path, f"frames[{f}]", raw)
         frame = Frame(record.text("sample_token"), record.number("timestamp"))
+        if frame.sample_token in sample_tokens:
+            record.fail(f"sample_token '{frame.sample_token}' appears twice")
+        sample_tokens.add(frame.sample_token)
         if frame.timestamp <= last_timestamp:
             record.fail("timestamps must increase")
         last_timestamp = frame.timestamp

@@ -53,6 +53,8 @@ def broken(tmp_path, scene, mutate) -> str:
     (lambda d: d["frames"][3].update(timestamp=0.0), "frames[3]: timestamps must increase"),
     (lambda d: d["frames"][4]["ground_truth"][2].update(translation=[1.0, 2.0]), "frames[4].ground_truth[2]: 'translation' must be a list of 3 numbers"),
     (lambda d: d.update(version=7), "top level: unsupported 'version'"),
+    (lambda d: d["frames"][3].update(sample_token=d["frames"][2]["sample_token"]),
+     "frames[3]: sample_token 'scene-a-000002' appears twice"),
 ])
 def test_bad_records_name_the_file_and_record_in_python_and_cpp(tmp_path, scene, mutate, message) -> None:
     path = broken(tmp_path, scene, mutate)
@@ -66,6 +68,41 @@ def test_bad_records_name_the_file_and_record_in_python_and_cpp(tmp_path, scene,
                           str(tmp_path / "out.json"), "--quiet", path], capture_output=True, text=True)
     assert run.returncode == 1
     assert f"{path}: {message}" in run.stderr
+
+
+@pytest.mark.parametrize("arguments, message", [
+    (["--jobs", "nan"], "--jobs must be a whole number from 1 to 1024"),
+    (["--jobs", "4294967296"], "--jobs must be a whole number from 1 to 1024"),
+    (["--output", "/nonexistent-folder/results.json"], "/nonexistent-folder/results.json: cannot write"),
+    (["--timing", "/nonexistent-folder/timing.json"], "/nonexistent-folder/timing.json: cannot write"),
+])
+def test_bad_command_lines_fail_with_the_reason(tmp_path, scene, arguments, message) -> None:
+    path = tmp_path / "scene.json"
+    write_sequence(scene, path)
+    config = tmp_path / "tracker.yaml"
+    config.write_text("classifier: heuristic\n")
+    command = [str(ogr3mot_binary()), "--config", str(config), "--output", str(tmp_path / "out.json"), "--quiet",
+               *arguments, str(path)]
+    run = subprocess.run(command, capture_output=True, text=True)
+    assert run.returncode != 0
+    assert message in run.stderr
+    if "--output" in arguments:
+        assert "graph generation" not in run.stderr  # refused before any tracking
+
+
+def test_two_scenes_claiming_one_sample_are_refused(tmp_path) -> None:
+    paths = []
+    for name in ("scene-a", "scene-b"):
+        sequence = linear_scene(name)
+        sequence.frames[0].sample_token = "shared-token"
+        paths.append(tmp_path / f"{name}.json")
+        write_sequence(sequence, paths[-1])
+    config = tmp_path / "tracker.yaml"
+    config.write_text("classifier: heuristic\n")
+    run = subprocess.run([str(ogr3mot_binary()), "--config", str(config), "--output", str(tmp_path / "out.json"),
+                          "--quiet", *map(str, paths)], capture_output=True, text=True)
+    assert run.returncode == 1
+    assert "sample shared-token given twice (scene scene-b)" in run.stderr
 
 
 def test_nan_is_not_json(tmp_path, scene) -> None:

@@ -91,6 +91,26 @@ TEST(Tracker, TrackScoreIsTheMeanDetectorScoreTheClassifierProbabilityOrTheirGeo
   }
 }
 
+// A broken model: NaN node scores, edge scores above 1.
+class BrokenClassifier : public Classifier {
+ public:
+  using Classifier::classify;
+  void classify(const TrackingGraph& graph, GraphScores& scores) override {
+    scores.detection.assign(graph.numDetections(), std::numeric_limits<float>::quiet_NaN());
+    scores.detection_edge.assign(graph.numDetectionEdges(), 2.0F);
+    scores.track_edge.assign(graph.numTrackEdges(), -std::numeric_limits<float>::infinity());
+  }
+};
+
+TEST(Tracker, ScoresThatAreNotProbabilitiesCountAsInactiveAndAreCounted) {
+  SilentSink sink;
+  Tracker tracker(config2Hz(), std::make_unique<BrokenClassifier>(), sink);
+  for (int k = 0; k < 4; ++k) tracker.step(makeFrame(0.5 * k, {car(1.0 * k, 0.0, 1)}));
+  EXPECT_TRUE(tracker.tracks().empty());  // NaN nodes never start a track
+  EXPECT_GE(tracker.counters().invalid_scores, 4u + 3u);  // 4 frames' nodes, 3 detection edges at least
+  for (const float score : tracker.lastScores().detection_edge) EXPECT_EQ(score, 0.0F);
+}
+
 TEST(Tracker, UnconfirmedPreliminariesAndInactiveDetectionsMakeNoTrack) {
   SilentSink sink;
   Tracker tracker(config2Hz(), std::make_unique<OracleClassifier>(), sink);
