@@ -25,6 +25,7 @@ updater:
   track_score: detection        # tracking_score from: detection (mean detector score) | classifier | geometric
   node_threshold: 0.5           # paper: active at >= 0.5
   edge_threshold: 0.5
+  birth_threshold: 1.0          # ours: above this a detection starts a track at once (1 = paper's two steps)
   max_time_since_update: 1.5    # termination (paper: 3 steps at 2 Hz = 1.5 s)
   max_candidates_per_frame: 6   # bounds Algorithm 1's exhaustive search
   seed: 0                       # random tie-break of Algorithm 1

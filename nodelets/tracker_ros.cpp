@@ -202,7 +202,7 @@ void TrackerRos::onTrackerError(const std::string& what) {
   if (fall_back) {
     PipelineConfig heuristic = config_;
     heuristic.classifier = "heuristic";
-    tracker_ = std::make_unique<Tracker>(heuristic.tracker, makePipelineClassifier(heuristic, log_), log_);
+    tracker_->replaceClassifier(makePipelineClassifier(heuristic, log_));
     consecutive_errors_ = 0;
   }
   const std::lock_guard<std::mutex> lock(mutex_);

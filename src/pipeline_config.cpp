@@ -190,6 +190,7 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   Section updater = root.child("updater");
   updater.readInRange("node_threshold", tracker.updater.node_threshold, 0.0F, 1.0F);
   updater.readInRange("edge_threshold", tracker.updater.edge_threshold, 0.0F, 1.0F);
+  updater.readInRange("birth_threshold", tracker.updater.birth_threshold, 0.0F, 1.0F);
   updater.readInRange("max_time_since_update", tracker.updater.max_time_since_update, 1e-3, 60.0);
   updater.readInRange<std::size_t>("max_candidates_per_frame", tracker.updater.max_candidates_per_frame, 1, 8);
   updater.read("seed", tracker.updater.seed);

@@ -27,7 +27,8 @@ void TrackUpdater::reset() {
   records_.clear();
   preliminary_.clear();
   assignments_.clear();
-  next_id_ = 1;
+  // next_id_ goes on: ids are unique over the updater's life, so a consumer keyed by track id
+  // never mixes an object from before a reset with one after it.
   rng_.seed(config_.seed);
 }
 
@@ -257,30 +258,39 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
       used_[static_cast<std::size_t>(preliminary_nodes[r])] = true;
       const DetectionRef& earlier = graph.detection_refs[preliminary_nodes[r]];
       const DetectionRef& newest = graph.detection_refs[best];
-      addTrack(window, newest, earlier,
+      addTrack(window, newest, &earlier,
                scores.detection[static_cast<std::size_t>(best)] +
                    scores.detection[static_cast<std::size_t>(preliminary_nodes[r])],
                previous_frame.timestamp, now);
     }
   }
 
-  // Step one: free active detections of the newest frame become preliminary tracks.
+  // Step one: free active detections of the newest frame become preliminary tracks, or (our
+  // option, birth_threshold < 1) a track at once when their probability is above the threshold.
   preliminary_.clear();
   for (std::int64_t node = starts[newest_slot]; node < starts[newest_slot + 1]; ++node) {
-    if (is_free_active_newest(node)) preliminary_.push_back(graph.detection_refs[node]);
+    if (!is_free_active_newest(node)) continue;
+    const auto n = static_cast<std::size_t>(node);
+    if (scores.detection[n] > config_.birth_threshold) {
+      used_[n] = true;
+      addTrack(window, graph.detection_refs[n], nullptr, scores.detection[n], now, now);
+    } else {
+      preliminary_.push_back(graph.detection_refs[n]);
+    }
   }
 }
 
 void TrackUpdater::addTrack(const FrameWindow& window, const DetectionRef& newest_ref,
-                            const DetectionRef& earlier_ref, float classifier_score_sum,
+                            const DetectionRef* earlier_ref, float classifier_score_sum,
                             double earlier_time, double now) {
   const Detection& newest = window.detection(newest_ref.frame_sequence, newest_ref.index);
-  const Detection& earlier = window.detection(earlier_ref.frame_sequence, earlier_ref.index);
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  const Detection* earlier =
+      earlier_ref ? &window.detection(earlier_ref->frame_sequence, earlier_ref->index) : nullptr;
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // a single-detection birth without velocity
   if (newest.has_velocity && config_.kalman.measure_velocity) {
     velocity.head<2>() = newest.velocity;
-  } else if (now > earlier_time) {
-    velocity.head<2>() = (newest.box.center - earlier.box.center).head<2>() / (now - earlier_time);
+  } else if (earlier && now > earlier_time) {
+    velocity.head<2>() = (newest.box.center - earlier->box.center).head<2>() / (now - earlier_time);
   }
   bank_.add(newest, velocity);
   TrackRecord record;
@@ -288,13 +298,16 @@ void TrackUpdater::addTrack(const FrameWindow& window, const DetectionRef& newes
   record.object_class = newest.object_class;
   record.birth_time = earlier_time;
   record.last_update_time = now;
-  record.hits = 2;
-  record.detection_score_sum = earlier.score + newest.score;
+  record.hits = earlier ? 2 : 1;
+  record.detection_score_sum = (earlier ? earlier->score : 0.0) + newest.score;
   record.classifier_score_sum = classifier_score_sum;
-  record.history.push_back({earlier_ref.frame_sequence, earlier.box});
-  record.matched = {earlier_ref, newest_ref};
+  record.matched = {newest_ref};
+  if (earlier) {
+    record.history.push_back({earlier_ref->frame_sequence, earlier->box});
+    record.matched.insert(record.matched.begin(), *earlier_ref);
+    record.addGtVote(earlier->gt_instance_id.value_or(-1));
+  }
   record.predicted = newest.box;
-  record.addGtVote(earlier.gt_instance_id.value_or(-1));
   record.addGtVote(newest.gt_instance_id.value_or(-1));
   records_.push_back(std::move(record));
   ++last_initialised_;

@@ -41,6 +41,10 @@ void Tracker::reset() {
   has_last_ = false;
 }
 
+void Tracker::replaceClassifier(std::unique_ptr<Classifier> classifier) {
+  classifier_ = std::move(classifier);
+}
+
 FrameOutcome Tracker::step(const Frame& frame) {
   FrameOutcome outcome = FrameOutcome::kTracked;
   if (has_last_ && frame.timestamp <= last_timestamp_) {

@@ -39,6 +39,9 @@ struct TrackUpdaterConfig {
   std::size_t max_candidates_per_frame = 6;
   std::uint32_t seed = 0;  // for Algorithm 1's random tie-break
   TrackScore track_score = TrackScore::kDetection;
+  // Our option (not in the paper): a free active newest detection whose probability is above
+  // this starts a track at once instead of a preliminary one; 1 = never (the two-step rule).
+  float birth_threshold = 1.0F;
   KalmanConfig kalman;
 };
 
@@ -96,7 +99,9 @@ class TrackUpdater {
                         const FrameWindow& window);
   void terminateTracks(double now);
   void recordPosteriors(const FrameWindow& window);
-  void addTrack(const FrameWindow& window, const DetectionRef& newest, const DetectionRef& earlier,
+  // A new track from its newest detection and, after the two-step initialisation, the earlier
+  // one (nullptr: a single-detection birth).
+  void addTrack(const FrameWindow& window, const DetectionRef& newest, const DetectionRef* earlier,
                 float classifier_score_sum, double earlier_time, double now);
 
   TrackUpdaterConfig config_;

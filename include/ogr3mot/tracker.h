@@ -63,7 +63,11 @@ class Tracker {
   FrameOutcome step(const Frame& frame);
   // The tracks reported after the last tracked frame.
   const std::vector<Track>& tracks() const { return output_; }
+  // Drops every track (time jump, service call, error); track ids continue after it.
   void reset();
+  // Another classifier from the next frame on (the nodelet's fallback after model errors); the
+  // tracks, counters and id counter stay.
+  void replaceClassifier(std::unique_ptr<Classifier> classifier);
 
   const TrackerCounters& counters() const { return counters_; }
   const StageTimes& stageTimes() const { return times_; }

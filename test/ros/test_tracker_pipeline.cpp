@@ -15,6 +15,7 @@
 #include <functional>
 #include <limits>
 #include <mutex>
+#include <set>
 #include <vector>
 
 #include "ogr3mot/Detection3DArray.h"
@@ -183,12 +184,22 @@ TEST_F(Pipeline, EndToEnd) {
   std_srvs::Trigger reset;
   ASSERT_TRUE(ros::service::call("/ogr3mot_tracker/reset", reset));
   EXPECT_TRUE(reset.response.success);
+  std::set<std::uint32_t> ids_before_reset;
+  for (const auto& array : tracks_.all()) {
+    for (const auto& track : array->tracks) ids_before_reset.insert(track.id);
+  }
   publish(2.5, "odom", 0.0, {car(31.0, 0.0)});
   ASSERT_TRUE(waitFor([&] { return tracks_.size() >= 17; }, 10.0));
   EXPECT_TRUE(tracks_.all().back()->tracks.empty());
+  // The id contract: a track after the resets (time jump and service) has an id never seen before.
+  publish(3.0, "odom", 0.0, {car(31.5, 0.0)});
+  publish(3.5, "odom", 0.0, {car(32.0, 0.0)});
+  ASSERT_TRUE(waitFor([&] { return tracks_.size() >= 19; }, 10.0));
+  ASSERT_EQ(tracks_.all().back()->tracks.size(), 1u);
+  EXPECT_EQ(ids_before_reset.count(tracks_.all().back()->tracks[0].id), 0u);
 
   // 5. Diagnostics: counted drops and rejections, the reset, per-stage latency; and the
-  //    books balance: 18 messages in, 17 answered + 1 dropped with a reason (the 'nowhere'
+  //    books balance: 20 messages in, 19 answered + 1 dropped with a reason (the 'nowhere'
   //    message, after waiting ~tf_timeout for a transform that never came).
   ASSERT_TRUE(waitFor([&] { return diagnosticValue("dropped: transform_timeout") == "1"; }, 10.0));
   ASSERT_TRUE(waitFor([&] { return diagnosticValue("tracker resets (time jumped back)") == "1"; },
@@ -198,10 +209,10 @@ TEST_F(Pipeline, EndToEnd) {
   EXPECT_FALSE(diagnosticValue("graph build (ms, mean)").empty());
   EXPECT_FALSE(diagnosticValue("input rate (Hz)").empty());
   const std::size_t answered = tracks_.size();
-  EXPECT_EQ(answered + 1, 18u);
+  EXPECT_EQ(answered + 1, 20u);
   // Diagnostics come once a second: wait for a report that has seen every message.
-  EXPECT_TRUE(waitFor([&] { return diagnosticValue("messages received") == "18" &&
-                                   diagnosticValue("messages published") == "17"; }, 5.0));
+  EXPECT_TRUE(waitFor([&] { return diagnosticValue("messages received") == "20" &&
+                                   diagnosticValue("messages published") == "19"; }, 5.0));
   EXPECT_EQ(diagnosticValue("messages dropped"), "1");
 }
 

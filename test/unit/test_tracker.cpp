@@ -111,6 +111,22 @@ TEST(Tracker, ScoresThatAreNotProbabilitiesCountAsInactiveAndAreCounted) {
   for (const float score : tracker.lastScores().detection_edge) EXPECT_EQ(score, 0.0F);
 }
 
+TEST(Tracker, ABirthThresholdBelowOneStartsConfidentDetectionsAtOnce) {
+  TrackerConfig config = config2Hz();
+  config.updater.birth_threshold = 0.9F;  // the oracle gives real detections probability 1
+  SilentSink sink;
+  Tracker tracker(config, std::make_unique<OracleClassifier>(), sink);
+  tracker.step(makeFrame(0.0, {car(0.0, 0.0, 1), makeDetection(30, 0)}));
+  ASSERT_EQ(tracker.tracks().size(), 1u);  // no preliminary step for the real car
+  EXPECT_EQ(tracker.tracks()[0].hits, 1u);
+  EXPECT_DOUBLE_EQ(tracker.tracks()[0].velocity.x(), 0.0);  // nothing to estimate it from yet
+  EXPECT_TRUE(tracker.updater().preliminary().empty());
+  tracker.step(makeFrame(0.5, {car(1.0, 0.0, 1)}));
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_EQ(tracker.tracks()[0].hits, 2u);
+  EXPECT_EQ(tracker.tracks()[0].id, 1u);
+}
+
 TEST(Tracker, UnconfirmedPreliminariesAndInactiveDetectionsMakeNoTrack) {
   SilentSink sink;
   Tracker tracker(config2Hz(), std::make_unique<OracleClassifier>(), sink);
@@ -250,7 +266,7 @@ TEST(Tracker, JumpBackBeyondThresholdResetsWithAWarning) {
   EXPECT_NE(sink.warnings[0].find("resetting"), std::string::npos);
   tracker.step(makeFrame(9.9, {car(6.0, 0.0, 1)}));  // tracking resumes on the new timeline
   ASSERT_EQ(tracker.tracks().size(), 1u);
-  EXPECT_EQ(tracker.tracks()[0].id, 1u);
+  EXPECT_EQ(tracker.tracks()[0].id, 2u);  // a new id: ids are never reused after a reset
 }
 
 TEST(Tracker, BadDetectionsAreDroppedAndCountedWhileTheRestIsTracked) {
