@@ -49,7 +49,37 @@ T attribute(torch::jit::Module& module, const std::string& path, const char* nam
     throw ModelLoadError("model '" + path + "' has no '" + name +
                          "' attribute: not a model exported by scripts/train.py");
   }
-  return module.attr(name).to<T>();
+  try {
+    return module.attr(name).to<T>();
+  } catch (const c10::Error&) {  // an attribute of another type: c10's internal assert
+    throw ModelLoadError("model '" + path + "': attribute '" + name + "' has the wrong type (" +
+                         module.attr(name).tagKind() + ")");
+  }
+}
+
+// The three score vectors of a forward, checked against the graph: a tuple of three float
+// tensors, one score per detection, detection edge and track edge.
+std::array<torch::Tensor, 3> checkedOutputs(const c10::IValue& output, const TrackingGraph& graph) {
+  const auto fail = [](const std::string& problem) -> std::array<torch::Tensor, 3> {
+    throw ModelOutputError("the NMP model's output " + problem);
+  };
+  if (!output.isTuple()) return fail("is a " + output.tagKind() + ", not a tuple of 3 tensors");
+  const auto& elements = output.toTupleRef().elements();
+  if (elements.size() != 3) return fail("has " + std::to_string(elements.size()) + " elements, not 3");
+  // Counted from the model's inputs (the rows it was given), not the graph's bookkeeping.
+  const std::array<std::size_t, 3> expected = {graph.detection_features.size() / kDetectionFeatureDim,
+                                               graph.detection_edge_source.size(),
+                                               graph.track_edge_detection.size()};
+  std::array<torch::Tensor, 3> tensors;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (!elements[k].isTensor()) return fail("element " + std::to_string(k) + " is not a tensor");
+    tensors[k] = elements[k].toTensor();
+    if (static_cast<std::size_t>(tensors[k].numel()) != expected[k]) {
+      return fail("element " + std::to_string(k) + " has " + std::to_string(tensors[k].numel()) +
+                  " scores for " + std::to_string(expected[k]) + " graph elements");
+    }
+  }
+  return tensors;
 }
 
 }  // namespace
@@ -87,10 +117,15 @@ NmpClassifier::NmpClassifier(const std::string& model_path, ComputeDevice device
     throw ModelLoadError("model '" + model_path + "' does not fit this tracker:" + problems.str());
   }
 
-  // TorchScript's first runs optimise the graph: warm up at load, not on the first frame.
+  // TorchScript's first runs optimise the graph: warm up at load, not on the first frame. A model
+  // whose forward takes other inputs fails here, at load, with the file's name.
   TrackingGraph empty;
   GraphScores scores;
-  for (int k = 0; k < 2; ++k) classify(empty, scores);
+  try {
+    for (int k = 0; k < 2; ++k) classify(empty, scores);
+  } catch (const std::exception& error) {
+    throw ModelLoadError("model '" + model_path + "' fails on an empty graph: " + error.what());
+  }
   log.log(LogLevel::kInfo, "loaded NMP model " + model_path + " (L = " +
                                std::to_string(info_.iterations) + ") on " +
                                model_->deviceDescription());
@@ -135,10 +170,7 @@ std::vector<c10::IValue> NmpClassifier::inputsOnCuda(const TrackingGraph& graph)
 
 void NmpClassifier::classify(const TrackingGraph& graph, GraphScores& scores) {
   std::vector<c10::IValue> inputs = model_->onCuda() ? inputsOnCuda(graph) : inputsOnCpu(graph);
-  const auto outputs = model_->forward(std::move(inputs)).toTuple();
-  const torch::Tensor& detection = outputs->elements()[0].toTensor();
-  const torch::Tensor& detection_edge = outputs->elements()[1].toTensor();
-  const torch::Tensor& track_edge = outputs->elements()[2].toTensor();
+  const auto [detection, detection_edge, track_edge] = checkedOutputs(model_->forward(std::move(inputs)), graph);
   // One copy back (one synchronisation) for all three score vectors.
   const torch::Tensor all = torch::cat({detection, detection_edge, track_edge}).to(torch::kCPU, torch::kFloat32);
   const float* values = all.data_ptr<float>();

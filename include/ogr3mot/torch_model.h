@@ -15,8 +15,14 @@ enum class ComputeDevice { kCpu, kCuda };
 // Parses "cpu" / "cuda"; throws std::invalid_argument naming the accepted values otherwise.
 ComputeDevice computeDeviceFromName(const std::string& name);
 
-// A model file that is missing, unreadable or not TorchScript.
+// A model file that is missing, unreadable, not TorchScript or not an NMP model of this tracker.
 class ModelLoadError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A model whose forward returned something other than the three score vectors of the graph.
+class ModelOutputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

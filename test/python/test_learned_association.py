@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 import torch
 from conftest import REPO_ROOT, ogr3mot_binary
+from fake_models import IntClasses, TensorOutput
 from ogr3mot_tools.nmp import NmpNetwork, graph_tensors
 from ogr3mot_tools.sequence import write_sequence
 from ogr3mot_tools.synthetic import SceneConfig, generate_scene
@@ -171,3 +172,16 @@ def test_a_torchscript_file_that_is_not_an_nmp_model_is_refused(tmp_path) -> Non
         py.NmpClassifier(str(path), "cpu", 3, True)
     with pytest.raises(py.ModelLoadError, match="does not exist"):
         py.NmpClassifier(str(tmp_path / "missing.pt"), "cpu", 3, True)
+
+
+def test_models_of_the_wrong_shape_are_refused_at_load_with_the_file_named(tmp_path) -> None:
+    py = bindings()
+    path = tmp_path / "tensor_output.pt"
+    torch.jit.script(TensorOutput()).save(str(path))
+    with pytest.raises(py.ModelLoadError, match=f"model '{path}' fails on an empty graph: the NMP model's "
+                                                "output is a Tensor, not a tuple of 3 tensors"):
+        py.NmpClassifier(str(path), "cpu", 3, True)
+    path = tmp_path / "int_classes.pt"
+    torch.jit.script(IntClasses()).save(str(path))
+    with pytest.raises(py.ModelLoadError, match=f"model '{path}': attribute 'classes' has the wrong type \\(Int\\)"):
+        py.NmpClassifier(str(path), "cpu", 3, True)
