@@ -46,6 +46,7 @@ add_library(ogr3mot_core
   src/classifier_factory.cpp
   src/detection_validator.cpp
   src/duplicate_suppressor.cpp
+  src/frame_budget.cpp
   src/frame_index.cpp
   src/frame_window.cpp
   src/graph_builder.cpp

@@ -10,6 +10,9 @@ validator:                    # implausible detections are rejected (counted: ou
   max_range: 500.0            # m from the ego
   max_box_size: 50.0          # m, any box dimension
   max_speed: 100.0            # m/s, detector velocity
+budget:                       # per-frame work bound (docs/reliability.md); cuts are counted
+  max_detections_per_class: 500  # beyond it a class's lowest scores go (over_budget)
+  max_edges_per_node: 64      # edges of a node to one other frame, the nearest kept
 
 classifier: heuristic         # heuristic | oracle (needs ground truth) | nmp
 model_path: ""                # TorchScript model for nmp (relative to this file)

@@ -302,6 +302,7 @@ void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("deadline misses", deadline_misses_);
   status.add("tracker resets (time jumped back)", tracker_counters_.resets);
   status.add("invalid classifier scores (set to 0)", tracker_counters_.invalid_scores);
+  status.add("edges over budget", tracker_counters_.edges_over_budget);
   status.add("classifier", classifier_fallback_ ? std::string("heuristic (fallback)") : config_.classifier);
   if (!last_error_.empty()) status.add("last error", last_error_);
   for (std::size_t r = 0; r < kNumRejectReasons; ++r) {

@@ -42,6 +42,11 @@ OGR3MOT_DEVEL="${workspace}/devel" "${venv_dir}/bin/python" -m pytest -q -p no:c
   --junitxml="${results_dir}/ogr3mot/pytest.xml" || pytest_status=$?
 [ "$pytest_status" -le 1 ] || log "pytest exited with status ${pytest_status}"
 
+log "running the core gtests and CLI cases under ASan + UBSan (scripts/sanitize.sh)"
+sanitize_start=$(date +%s)
+"${repo_root}/scripts/sanitize.sh" "${results_dir}/ogr3mot" || log "sanitizer step failed"
+log "sanitizer step took $(($(date +%s) - sanitize_start)) s"
+
 # Every GoogleTest source must have produced a result file (a crashed or unbuilt test counts).
 expected=(--expect pytest --expect rostest-test_ros_detection_filter --expect rosunit-detection_filter_ros)
 for variant in nmp heuristic; do
@@ -49,5 +54,7 @@ for variant in nmp heuristic; do
 done
 for source in "${repo_root}"/test/unit/test_*.cpp; do
   expected+=(--expect "gtest-$(basename "$source" .cpp)")
+  [ "$(basename "$source" .cpp)" = test_torch_model ] || expected+=(--expect "sanitize-$(basename "$source" .cpp)")
 done
+expected+=(--expect sanitize-cli)
 "${venv_dir}/bin/python" "${repo_root}/scripts/summarize_test_results.py" "$results_dir" "${expected[@]}"

@@ -14,6 +14,7 @@ std::string_view rejectReasonName(RejectReason reason) {
     case RejectReason::kUnknownClass: return "unknown_class";
     case RejectReason::kCrossClassDuplicate: return "cross_class_duplicate";
     case RejectReason::kOutOfBounds: return "out_of_bounds";
+    case RejectReason::kOverBudget: return "over_budget";
   }
   return "unknown_reason";
 }

@@ -195,6 +195,7 @@ void GraphBuilder::searchDetectionEdges(const WindowFrame& earlier,
     // Slack for float rounding in the tree; the exact gate is checked below in double.
     targets.tree.radiusSearch(*sources.cloud, kAllPoints, gate + 1e-3, neighbours_,
                               squared_distances_);
+    keepNearest(neighbours_, squared_distances_);
     for (std::size_t point = 0; point < sources.cloud->size(); ++point) {
       const std::int32_t i = sources.detection[point];
       const Detection& a = earlier.detections[static_cast<std::size_t>(i)];
@@ -207,6 +208,25 @@ void GraphBuilder::searchDetectionEdges(const WindowFrame& earlier,
         appendDetectionEdgeFeatures(a, b, dt, config_.use_velocity, edges.features);
       }
     }
+  }
+}
+
+void GraphBuilder::keepNearest(Neighbours& neighbours,
+                               const std::vector<std::vector<float>>& squared_distances) {
+  for (std::size_t point = 0; point < neighbours.size(); ++point) {
+    auto& found = neighbours[point];
+    if (found.size() <= config_.max_edges_per_node) continue;  // the common case: untouched
+    const std::vector<float>& distance = squared_distances[point];
+    nearest_.resize(found.size());
+    for (std::size_t k = 0; k < nearest_.size(); ++k) nearest_[k] = k;
+    const auto cut = nearest_.begin() + static_cast<std::ptrdiff_t>(config_.max_edges_per_node);
+    std::nth_element(nearest_.begin(), cut, nearest_.end(),
+                     [&](std::size_t a, std::size_t b) { return distance[a] < distance[b]; });
+    nearest_.resize(config_.max_edges_per_node);
+    std::sort(nearest_.begin(), nearest_.end());  // the kept neighbours in search order
+    for (std::size_t k = 0; k < nearest_.size(); ++k) found[k] = found[nearest_[k]];
+    found.resize(nearest_.size());
+    dropped_edges_ += distance.size() - nearest_.size();
   }
 }
 
@@ -228,6 +248,7 @@ void GraphBuilder::searchTrackEdges(std::size_t num_slots) {
         if (!joinsTrackEdge(object_class, c) || detections.cloud->empty()) continue;
         detections.tree.radiusSearch(group.points, kAllPoints, gate, group.neighbours[c],
                                      squared_distances_);
+        keepNearest(group.neighbours[c], squared_distances_);
       }
     }
   }

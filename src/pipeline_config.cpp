@@ -181,6 +181,11 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   validator.readInRange("max_speed", tracker.validator.max_speed, 0.0, 1e3);
   validator.finish();
 
+  Section budget = root.child("budget");
+  budget.readInRange<std::size_t>("max_detections_per_class", tracker.budget.max_detections_per_class, 1, 10000);
+  budget.readInRange<std::size_t>("max_edges_per_node", tracker.graph.max_edges_per_node, 1, 1024);
+  budget.finish();
+
   Section graph = root.child("graph");
   graph.read("use_velocity", tracker.graph.use_velocity);
   graph.read("track_edges_same_class_only", tracker.graph.track_edges_same_class_only);

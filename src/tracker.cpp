@@ -28,6 +28,7 @@ Tracker::Tracker(TrackerConfig config, std::unique_ptr<Classifier> classifier, L
       log_(log),
       validator_(config_.validator),
       duplicates_(config_.duplicates),
+      budget_(config_.budget),
       window_(config_.window_frames),
       builder_(config_.graph),
       updater_(config_.updater) {
@@ -71,11 +72,13 @@ FrameOutcome Tracker::step(const Frame& frame) {
   validated_.detections.assign(frame.detections.begin(), frame.detections.end());
   validator_.filter(validated_.detections, counters_.detections, frame.ego_pose.translation());
   duplicates_.suppress(validated_.detections, counters_.detections);
+  budget_.apply(validated_.detections, counters_.detections);
 
   const Clock::time_point build_start = Clock::now();
   if (has_last_) updater_.predict(frame.timestamp - last_timestamp_);
   window_.push(next_sequence_++, validated_);
   builder_.build(window_, updater_.tracks(), graph_);
+  counters_.edges_over_budget = builder_.droppedEdges();
   times_.graph_build += secondsSince(build_start);
   times_.detection_nodes += graph_.numDetections();
   times_.track_nodes += graph_.numTrackNodes();

@@ -20,9 +20,10 @@ enum class RejectReason : std::uint8_t {
   kUnknownClass = 4,     // label is not a tracked class (counted where labels are parsed)
   kCrossClassDuplicate = 5,  // the same object also detected as another, higher-scored class
   kOutOfBounds = 6,  // finite but implausible: too far from the ego, too large or too fast
+  kOverBudget = 7,   // beyond the per-frame budget of its class, lowest scores first (FrameBudget)
 };
 
-inline constexpr std::size_t kNumRejectReasons = 7;
+inline constexpr std::size_t kNumRejectReasons = 8;
 
 std::string_view rejectReasonName(RejectReason reason);
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <deque>
 #include <vector>
 
@@ -33,6 +34,9 @@ struct GraphBuilderConfig {
   // false: the MPN baseline (Sec. 4.2): no track nodes and no track edges; the graph still
   // lists its tracks (track_ids, track_gt) for the updater and the labels.
   bool use_track_nodes = true;
+  // Budget (docs/reliability.md): a detection or track node keeps at most this many edges to one
+  // other frame, the nearest; the default cuts nothing on normal input.
+  std::size_t max_edges_per_node = 64;
 };
 
 // Builds the tracking graph of Sec. 3.1 from the frame window and the active tracks. Detection
@@ -49,6 +53,8 @@ class GraphBuilder {
              TrackingGraph& graph);
 
   const GraphBuilderConfig& config() const { return config_; }
+  // Edges cut by max_edges_per_node since construction.
+  std::uint64_t droppedEdges() const { return dropped_edges_; }
 
   // Gate of a detection edge between detections of `object_class` dt seconds apart.
   double detectionEdgeGate(ObjectClass object_class, double dt) const;
@@ -78,6 +84,8 @@ class GraphBuilder {
   bool joinsTrackEdge(ObjectClass track_class, std::size_t detection_class) const;
   void searchTrackEdges(std::size_t num_slots);
   void addTrackEdges(TrackingGraph& graph);
+  // Cuts each point's neighbours beyond max_edges_per_node to the nearest ones.
+  void keepNearest(Neighbours& neighbours, const std::vector<std::vector<float>>& squared_distances);
 
   GraphBuilderConfig config_;
   // One per frame of the window and spare ones to reuse; a deque so references stay valid.
@@ -91,7 +99,9 @@ class GraphBuilder {
   std::vector<std::size_t> track_node_row_;    // the node's point in its TrackNodeGroup
   std::vector<TrackNodeGroup> track_groups_;   // [slot][class], flattened
   Neighbours neighbours_;
-  std::vector<std::vector<float>> squared_distances_;  // unused output of the search
+  std::vector<std::vector<float>> squared_distances_;
+  std::vector<std::size_t> nearest_;  // scratch of keepNearest
+  std::uint64_t dropped_edges_ = 0;
 };
 
 }  // namespace ogr3mot

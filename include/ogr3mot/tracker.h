@@ -7,6 +7,7 @@
 #include "ogr3mot/classifier.h"
 #include "ogr3mot/detection_validator.h"
 #include "ogr3mot/duplicate_suppressor.h"
+#include "ogr3mot/frame_budget.h"
 #include "ogr3mot/frame_window.h"
 #include "ogr3mot/graph_builder.h"
 #include "ogr3mot/log_sink.h"
@@ -24,6 +25,7 @@ struct TrackerConfig {
   bool output_coasting_tracks = false;
   DetectionValidatorConfig validator;
   DuplicateSuppressorConfig duplicates;
+  FrameBudgetConfig budget;
   GraphBuilderConfig graph;
   TrackUpdaterConfig updater;
 };
@@ -52,6 +54,7 @@ struct TrackerCounters {
   std::uint64_t frames_rejected_out_of_order = 0;
   std::uint64_t resets = 0;
   std::uint64_t invalid_scores = 0;  // classifier outputs that were not probabilities (set to 0)
+  std::uint64_t edges_over_budget = 0;  // edges cut by graph.max_edges_per_node
   RejectionCounter detections;  // detections dropped by the validator, by reason
 };
 
@@ -82,6 +85,7 @@ class Tracker {
   LogSink& log_;
   DetectionValidator validator_;
   DuplicateSuppressor duplicates_;
+  FrameBudget budget_;
   FrameWindow window_;
   GraphBuilder builder_;
   TrackUpdater updater_;

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "ogr3mot/detection_validator.h"
+#include "ogr3mot/frame_budget.h"
 
 using ogr3mot::Detection;
 using ogr3mot::DetectionValidator;
@@ -95,4 +96,24 @@ TEST(DetectionValidator, EmptyFrameIsFine) {
   RejectionCounter counter;
   EXPECT_EQ(DetectionValidator().filter(none, counter), 0u);
   EXPECT_EQ(counter.total(), 0u);
+}
+
+TEST(FrameBudget, DropsTheLowestScoresOfAClassBeyondItsBudgetAndKeepsTheOrder) {
+  std::vector<Detection> detections;
+  for (int k = 0; k < 6; ++k) {
+    Detection car = validCar();
+    car.score = 0.1 * (k + 1);  // 0.1 ... 0.6
+    detections.push_back(car);
+  }
+  Detection person = validCar();
+  person.object_class = ogr3mot::ObjectClass::kPedestrian;
+  detections.push_back(person);
+  RejectionCounter counter;
+  ogr3mot::FrameBudget budget(ogr3mot::FrameBudgetConfig{4});
+  EXPECT_EQ(budget.apply(detections, counter), 2u);  // the two weakest cars
+  ASSERT_EQ(detections.size(), 5u);
+  EXPECT_NEAR(detections[0].score, 0.3, 1e-12);  // input order kept
+  EXPECT_EQ(detections.back().object_class, ogr3mot::ObjectClass::kPedestrian);
+  EXPECT_EQ(counter.count(RejectReason::kOverBudget), 2u);
+  EXPECT_EQ(budget.apply(detections, counter), 0u);
 }

@@ -315,3 +315,27 @@ TEST(GraphBuilder, EdgesBetweenOlderFramesAreThoseOfThePreviousGraph) {
   }
   EXPECT_GT(carried, 0u);
 }
+
+TEST(GraphBuilder, TheEdgeBudgetKeepsEachNodesNearestEdges) {
+  // 20 cars 0.1 m apart in two frames: every pair is within the gate.
+  std::vector<Detection> cars;
+  for (int k = 0; k < 20; ++k) cars.push_back(makeDetection(0.1 * k, 0));
+  FrameWindow window(3);
+  window.push(0, makeFrame(0.0, cars));
+  window.push(1, makeFrame(0.5, cars));
+  GraphBuilderConfig config;
+  TrackingGraph unlimited;
+  GraphBuilder(config).build(window, {}, unlimited);
+  EXPECT_EQ(unlimited.numDetectionEdges(), 400u);
+  config.max_edges_per_node = 3;
+  GraphBuilder capped(config);
+  TrackingGraph graph;
+  capped.build(window, {}, graph);
+  ASSERT_EQ(graph.numDetectionEdges(), 60u);  // 3 per earlier detection
+  EXPECT_EQ(capped.droppedEdges(), 340u);
+  for (std::size_t e = 0; e < graph.numDetectionEdges(); ++e) {
+    const auto a = graph.detection_refs[graph.detection_edge_source[e]].index;
+    const auto b = graph.detection_refs[graph.detection_edge_target[e]].index;
+    EXPECT_LE(std::abs(a - b), 2) << "kept an edge that is not among the nearest";
+  }
+}
