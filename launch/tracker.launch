@@ -7,9 +7,10 @@
   <arg name="tracks" default="tracks" doc="output ogr3mot/Track3DArray topic"/>
   <arg name="fixed_frame" default="odom" doc="tracking frame (detections are moved into it with tf2)"/>
   <arg name="config" default="$(find ogr3mot)/config/tracker.yaml" doc="pipeline YAML (docs/parameters.md)"/>
-  <arg name="classifier" default="heuristic" doc="heuristic | nmp"/>
-  <arg name="model" default="" doc="TorchScript model for the nmp classifier"/>
-  <arg name="device" default="cuda" doc="cuda | cpu (cuda falls back to cpu without a GPU)"/>
+  <!-- Empty: the config's own value. Given: it overrides the config's key of the same name. -->
+  <arg name="classifier" default="" doc="heuristic | nmp (default: the config's 'classifier')"/>
+  <arg name="model" default="" doc="TorchScript model for nmp (default: the config's 'model_path')"/>
+  <arg name="device" default="" doc="cuda | cpu (default: the config's 'device'; cuda falls back to cpu without a GPU)"/>
   <arg name="markers" default="true"/>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
@@ -21,9 +22,9 @@
     <remap from="tracks" to="$(arg tracks)"/>
     <param name="config_file" value="$(arg config)"/>
     <param name="fixed_frame" value="$(arg fixed_frame)"/>
-    <param name="classifier" value="$(arg classifier)"/>
-    <param name="model_path" value="$(arg model)"/>
-    <param name="device" value="$(arg device)"/>
+    <param if="$(eval classifier != '')" name="classifier" value="$(arg classifier)"/>
+    <param if="$(eval model != '')" name="model_path" value="$(arg model)"/>
+    <param if="$(eval device != '')" name="device" value="$(arg device)"/>
   </node>
 
   <node if="$(arg markers)" pkg="nodelet" type="nodelet" name="ogr3mot_markers" output="screen"

@@ -1,15 +1,21 @@
 <launch>
   <!-- The tracker as a plain node, for systems without a nodelet manager. -->
-  <arg name="detections" default="detections"/>
-  <arg name="tracks" default="tracks"/>
-  <arg name="fixed_frame" default="odom"/>
-  <arg name="config" default="$(find ogr3mot)/config/tracker.yaml"/>
-  <arg name="classifier" default="heuristic"/>
+  <!-- The same arguments as tracker.launch (no manager, no markers). -->
+  <arg name="detections" default="detections" doc="input ogr3mot/Detection3DArray topic"/>
+  <arg name="tracks" default="tracks" doc="output ogr3mot/Track3DArray topic"/>
+  <arg name="fixed_frame" default="odom" doc="tracking frame (detections are moved into it with tf2)"/>
+  <arg name="config" default="$(find ogr3mot)/config/tracker.yaml" doc="pipeline YAML (docs/parameters.md)"/>
+  <!-- Empty: the config's own value. Given: it overrides the config's key of the same name. -->
+  <arg name="classifier" default="" doc="heuristic | nmp (default: the config's 'classifier')"/>
+  <arg name="model" default="" doc="TorchScript model for nmp (default: the config's 'model_path')"/>
+  <arg name="device" default="" doc="cuda | cpu (default: the config's 'device')"/>
   <node pkg="ogr3mot" type="ogr3mot_tracker_node" name="ogr3mot_tracker" output="screen">
     <remap from="detections" to="$(arg detections)"/>
     <remap from="tracks" to="$(arg tracks)"/>
     <param name="config_file" value="$(arg config)"/>
     <param name="fixed_frame" value="$(arg fixed_frame)"/>
-    <param name="classifier" value="$(arg classifier)"/>
+    <param if="$(eval classifier != '')" name="classifier" value="$(arg classifier)"/>
+    <param if="$(eval model != '')" name="model_path" value="$(arg model)"/>
+    <param if="$(eval device != '')" name="device" value="$(arg device)"/>
   </node>
 </launch>

@@ -304,6 +304,8 @@ void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("invalid classifier scores (set to 0)", tracker_counters_.invalid_scores);
   status.add("edges over budget", tracker_counters_.edges_over_budget);
   status.add("classifier", classifier_fallback_ ? std::string("heuristic (fallback)") : config_.classifier);
+  status.add("model path", config_.model_path);
+  status.add("device", config_.device);
   if (!last_error_.empty()) status.add("last error", last_error_);
   for (std::size_t r = 0; r < kNumRejectReasons; ++r) {
     const auto reason = static_cast<RejectReason>(r);

@@ -59,3 +59,5 @@ target_compile_definitions(test_tracker_pipeline_ros PRIVATE
 # The shipped regression bag through the whole nodelet pipeline (heuristic and learned classifier).
 add_rostest(ros/bag_regression_heuristic.test DEPENDENCIES ogr3mot_nodelets)
 add_rostest(ros/bag_regression_nmp.test DEPENDENCIES ogr3mot_nodelets)
+# tracker.launch takes the classifier and model from the config unless an argument overrides them.
+add_rostest(ros/launch_config.test DEPENDENCIES ogr3mot_nodelets)
