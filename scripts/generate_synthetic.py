@@ -16,7 +16,7 @@ from tqdm import tqdm
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from ogr3mot_tools.nuscenes_schema import write_detection_results, write_nuscenes_dataset  # noqa: E402
 from ogr3mot_tools.sequence import write_sequence  # noqa: E402
-from ogr3mot_tools.synthetic import SceneConfig, generate_scene  # noqa: E402
+from ogr3mot_tools.synthetic import HELD_OUT_PROFILES, DetectorModel, SceneConfig, generate_scene  # noqa: E402
 
 
 def main() -> int:
@@ -29,11 +29,15 @@ def main() -> int:
     parser.add_argument("--rate", type=float, default=2.0, help="frame rate (Hz); nuScenes keyframes are 2 Hz")
     parser.add_argument("--objects", type=int, default=40, help="objects per scene")
     parser.add_argument("--version", default="v1.0-synthetic", help="nuScenes version folder name")
+    parser.add_argument("--detector-profile", default="default", choices=["default", *HELD_OUT_PROFILES],
+                        help="the detector model: default, or a held-out profile for evaluation only "
+                             "(docs/synthetic.md; never train or choose on one)")
     args = parser.parse_args()
     if not 0 <= args.val <= args.scenes:
         parser.error("--val must be between 0 and --scenes")
 
-    config = SceneConfig(duration_s=args.duration, rate_hz=args.rate, objects=args.objects)
+    detector = HELD_OUT_PROFILES.get(args.detector_profile, DetectorModel())
+    config = SceneConfig(duration_s=args.duration, rate_hz=args.rate, objects=args.objects, detector=detector)
     (args.out / "sequences").mkdir(parents=True, exist_ok=True)
     scenes = []
     for i in tqdm(range(args.scenes), desc="generating scenes"):

@@ -44,6 +44,30 @@ class DetectorModel:
     persistent_false_positives: int = 2   # static structures seen as objects
     persistent_detection_rate: float = 0.7
     duplicate_rate: float = 0.05       # a truck or bus also reported as the other class
+    # Score calibration: N(score_near - score_drop_per_m * range, score_spread), clipped to
+    # [0.05, score_max]; false positives U(fp_score_low, fp_score_high), structures U(0.3, 0.5)
+    # scaled by structure_score_scale.
+    score_near: float = 0.85
+    score_drop_per_m: float = 0.006
+    score_spread: float = 0.1
+    score_max: float = 1.0
+    fp_score_low: float = 0.05
+    fp_score_high: float = 0.4
+    structure_score_scale: float = 1.0
+    has_velocity: bool = True          # False: the detector reports no velocities
+
+
+# Detector profiles that no training or choice ever sees (docs/synthetic.md "Held-out detector
+# profiles"): each lies outside the training range on at least one axis.
+HELD_OUT_PROFILES = {
+    "low_confidence": DetectorModel(score_near=0.45, score_drop_per_m=0.004, score_spread=0.08, score_max=0.6,
+                                    fp_score_low=0.05, fp_score_high=0.3, structure_score_scale=0.7),
+    "noisy_positions": DetectorModel(position_noise_near=0.3, position_noise_per_m=0.012, yaw_noise=0.15,
+                                     size_noise=0.12),
+    "cluttered": DetectorModel(false_positives_per_frame=16.0, persistent_false_positives=8, duplicate_rate=0.2,
+                               fp_score_high=0.6),
+    "short_sighted_no_velocity": DetectorModel(recall_near=0.8, recall_drop_per_m=0.012, has_velocity=False),
+}
 
 
 @dataclass
@@ -123,7 +147,7 @@ def generate_scene(name: str, seed: int, config: SceneConfig = SceneConfig()) ->
     structures = [np.array([rng.uniform(0, config.ego_speed * config.duration_s), rng.uniform(-15, 15)])
                   for _ in range(detector.persistent_false_positives)]
 
-    sequence = Sequence(scene=name, detector="synthetic", detector_has_velocity=True)
+    sequence = Sequence(scene=name, detector="synthetic", detector_has_velocity=detector.has_velocity)
     ego, ego_yaw = np.zeros(2), 0.0
     for k in range(frames):
         t = k * period
@@ -152,11 +176,12 @@ def generate_scene(name: str, seed: int, config: SceneConfig = SceneConfig()) ->
                 yaw += math.pi
             yaw = (yaw + math.pi) % (2 * math.pi) - math.pi
             size = tuple(float(s * (1 + rng.normal(0, detector.size_noise))) for s in obj.size)
-            score = float(np.clip(rng.normal(0.85 - 0.006 * distance, 0.1), 0.05, 1.0))
+            score = float(np.clip(rng.normal(detector.score_near - detector.score_drop_per_m * distance,
+                                             detector.score_spread), 0.05, detector.score_max))
             measured_velocity = velocity + rng.normal(0, detector.velocity_noise, 2)
+            reported = (float(measured_velocity[0]), float(measured_velocity[1])) if detector.has_velocity else None
             detection = Detection(Box((float(position[0]), float(position[1]), size[2] / 2), size, float(yaw)),
-                                  obj.object_class, score,
-                                  (float(measured_velocity[0]), float(measured_velocity[1])), obj.instance)
+                                  obj.object_class, score, reported, obj.instance)
             frame.detections.append(detection)
             twin = {"truck": "bus", "bus": "truck", "trailer": "truck"}.get(obj.object_class)
             if twin and rng.random() < detector.duplicate_rate:  # the paper's failure case (iii)
@@ -167,13 +192,15 @@ def generate_scene(name: str, seed: int, config: SceneConfig = SceneConfig()) ->
             position = ego + rng.uniform(-CLASS_RANGE_M, CLASS_RANGE_M, 2)
             frame.detections.append(Detection(
                 Box((float(position[0]), float(position[1]), size[2] / 2), size, float(rng.uniform(-3, 3))),
-                object_class, float(rng.uniform(0.05, 0.4)), tuple(rng.normal(0, 1.0, 2).tolist()), None))
+                object_class, float(rng.uniform(detector.fp_score_low, detector.fp_score_high)),
+                _reported(tuple(rng.normal(0, 1.0, 2).tolist()), detector), None))
         for structure in structures:  # the paper's failure case (ii): static structures
             if rng.random() < detector.persistent_detection_rate:
                 size = CLASS_PROFILES["car"]["size"]
                 frame.detections.append(Detection(
                     Box((float(structure[0]), float(structure[1]), size[2] / 2), size, 0.0), "car",
-                    float(rng.uniform(0.3, 0.5)), (0.0, 0.0), None))
+                    float(rng.uniform(0.3, 0.5)) * detector.structure_score_scale,
+                    _reported((0.0, 0.0), detector), None))
         sequence.frames.append(frame)
 
         # Advance the world by one period.
@@ -184,6 +211,10 @@ def generate_scene(name: str, seed: int, config: SceneConfig = SceneConfig()) ->
         ego_yaw += ego_yaw_rate * period
         ego = ego + config.ego_speed * period * np.array([math.cos(ego_yaw), math.sin(ego_yaw)])
     return _rounded(sequence)
+
+
+def _reported(velocity: tuple, detector: DetectorModel) -> tuple | None:
+    return velocity if detector.has_velocity else None
 
 
 def _round_box(box: Box) -> Box:

@@ -106,3 +106,20 @@ def test_false_positives_duplicates_and_static_structures(scenes) -> None:
 def test_velocity_estimates_are_noisy_truth(scenes) -> None:
     errors = [np.subtract(d.velocity, g.velocity) for d, g, _ in matched_pairs(scenes)]
     assert np.std(np.array(errors)) == pytest.approx(DetectorModel().velocity_noise, rel=0.15)
+
+
+def test_held_out_detector_profiles_differ_from_the_default_where_documented() -> None:
+    from ogr3mot_tools.synthetic import HELD_OUT_PROFILES
+
+    assert len(HELD_OUT_PROFILES) >= 4
+    config = SceneConfig(duration_s=10.0, objects=20)
+    default = [d for f in generate_scene("p", 3, config).frames for d in f.detections]
+    low = [d for f in generate_scene("p", 3, SceneConfig(duration_s=10.0, objects=20,
+                                                         detector=HELD_OUT_PROFILES["low_confidence"])).frames
+           for d in f.detections]
+    assert max(d.score for d in low) <= 0.6 < max(d.score for d in default)
+    blind = generate_scene("p", 3, SceneConfig(duration_s=10.0, objects=20,
+                                               detector=HELD_OUT_PROFILES["short_sighted_no_velocity"]))
+    assert not blind.detector_has_velocity
+    assert all(d.velocity is None for f in blind.frames for d in f.detections)
+    assert sum(len(f.detections) for f in blind.frames) < len(default)
