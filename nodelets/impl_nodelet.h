@@ -4,6 +4,7 @@
 
 #include <nodelet/nodelet.h>
 
+#include <exception>
 #include <memory>
 
 namespace ogr3mot::ros {
@@ -14,7 +15,14 @@ template <typename Impl>
 class ImplNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
-    impl_ = std::make_unique<Impl>(getNodeHandle(), getPrivateNodeHandle());
+    try {
+      impl_ = std::make_unique<Impl>(getNodeHandle(), getPrivateNodeHandle());
+    } catch (const std::exception& error) {
+      // The loader only says "Failed to load nodelet": the reason (a ConfigError, a
+      // ModelLoadError, an unknown device) goes to the log here, then the load fails.
+      NODELET_FATAL("cannot start: %s", error.what());
+      throw;
+    }
   }
   std::unique_ptr<Impl> impl_;
 };

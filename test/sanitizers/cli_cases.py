@@ -44,8 +44,8 @@ def cases(folder: Path) -> list[tuple[str, list[str], int, str]]:
     return [
         ("heuristic", c + [str(good)], 0, ""),
         ("oracle", c + ["--classifier", "oracle", str(good)], 0, ""),
-        ("huge_values_rejected", c + [str(huge)], 0, ""),
-        ("empty_frames", c + [str(empty)], 0, ""),
+        ("huge_values_rejected", c + [str(folder / "huge.json")], 0, ""),
+        ("empty_frames", c + [str(folder / "empty.json")], 0, ""),
         ("duplicate_sample_token", c + [str(folder / "duplicate.json")], 1, "appears twice"),
         ("truncated_json", c + [str(folder / "truncated.json")], 1, "not valid JSON"),
         ("missing_file", c + [str(folder / "missing.json")], 1, "no such file"),
