@@ -16,7 +16,11 @@ venv_dir="${OGR3MOT_VENV:-${repo_root}/.venv}"
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 log() { echo "[sanitize] $*"; }
 
+# EIGEN_MALLOC_ALREADY_ALIGNED=1: under ASan Eigen would switch its aligned allocator to a
+# hand-made one (it tests __SANITIZE_ADDRESS__), while the uninstrumented PCL keeps glibc's; a
+# point cloud allocated by one and freed by the other is then a false heap-buffer-overflow.
 flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all"
+flags+=" -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
 # The core's tests only: no libtorch model runs here (libtorch itself is not instrumented).
 mapfile -t tests < <(cd "${repo_root}/test/unit" && ls test_*.cpp | sed 's/\.cpp$//' | grep -v '^test_torch_model$')
 
