@@ -75,9 +75,8 @@ TrackerRos::~TrackerRos() {
   if (worker_.joinable()) worker_.join();
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    if (pending_) countDrop("shutdown");
-    for (std::size_t k = 0; k < waiting_.size(); ++k) countDrop("shutdown");
     unprocessed = (pending_ ? 1 : 0) + waiting_.size();
+    drops_["shutdown"] += unprocessed;  // the books balance to the last message
   }
   if (unprocessed > 0) {
     ROS_WARN("ogr3mot tracker: stopped with %zu message(s) not tracked (counted as 'shutdown')",
