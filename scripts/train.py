@@ -38,6 +38,11 @@ def main() -> int:
     parser.add_argument("--weight-decay", type=float, default=0.01, help="weight decay (paper: 0.01)")
     parser.add_argument("--coupled-weight-decay", action="store_true",
                         help="ablation: Adam's L2-in-the-gradient decay instead of decoupled decay (AdamW)")
+    parser.add_argument("--lr-schedule", choices=("constant", "cosine"), default="constant",
+                        help="constant (paper) or cosine decay to 0 over the run")
+    parser.add_argument("--class-balance-power", type=float, default=0.0,
+                        help="per-class loss weights (mean count / class count) ** P (0 = off, 0.5 = "
+                             "square root of the inverse frequency)")
     parser.add_argument("--node-self-input", action="store_true",
                         help="node updates also see the node's previous and initial embeddings (not in Eq. 5)")
     parser.add_argument("--no-focal-loss", action="store_true", help="plain binary cross-entropy")
@@ -83,6 +88,7 @@ def run_stage(args: argparse.Namespace, out: Path) -> None:
     config = TrainingConfig(iterations=args.iterations, epochs=args.epochs, batch_size=args.batch_size,
                             learning_rate=args.learning_rate, weight_decay=args.weight_decay,
                             decoupled_weight_decay=not args.coupled_weight_decay,
+                            lr_schedule=args.lr_schedule, class_balance_power=args.class_balance_power,
                             use_focal_loss=not args.no_focal_loss, seed=args.seed)
     torch.manual_seed(args.seed)
     model = NmpNetwork(iterations=args.iterations, use_velocity=sources["use_velocity"],

@@ -6,7 +6,7 @@ feature layout is defined once in C++, and the model carries the schema version,
 normalisation and the settings it was trained with, which the C++ loader checks.
 (No `from __future__ import annotations` here: TorchScript 1.13 needs real annotations.)"""
 
-from typing import List, Tuple
+from typing import List, Optional, Tuple
 
 import torch
 from torch import Tensor, nn
@@ -14,6 +14,7 @@ from torch import Tensor, nn
 FEATURE_SCHEMA_VERSION = 1
 DETECTION_DIM, TRACK_DIM, DETECTION_EDGE_DIM, TRACK_EDGE_DIM = 19, 15, 11, 3
 EMBEDDING = 128
+DETECTION_CLASS_COLUMNS = slice(10, 17)  # the one-hot class in detection features (tracking_graph.h)
 CLASSES = ["bicycle", "bus", "car", "motorcycle", "pedestrian", "trailer", "truck"]
 
 
@@ -167,14 +168,16 @@ class NmpNetwork(nn.Module):
         return torch.sigmoid(last[0]), torch.sigmoid(last[1]), torch.sigmoid(last[2])
 
 
-def focal_loss(logits: Tensor, labels: Tensor, gamma: float = 1.0) -> Tensor:
-    """Binary focal loss (Lin et al.) on logits, summed; the paper's 'beta = 1' is gamma = 1."""
+def focal_loss(logits: Tensor, labels: Tensor, gamma: float = 1.0, weights: Optional[Tensor] = None) -> Tensor:
+    """Binary focal loss (Lin et al.) on logits, summed (each element times its weight, if
+    given); the paper's 'beta = 1' is gamma = 1."""
     if logits.numel() == 0:
         return logits.sum()
     probability = torch.sigmoid(logits)
     bce = nn.functional.binary_cross_entropy_with_logits(logits, labels, reduction="none")
     p_true = probability * labels + (1 - probability) * (1 - labels)
-    return ((1 - p_true) ** gamma * bce).sum()
+    loss = (1 - p_true) ** gamma * bce
+    return (loss * weights).sum() if weights is not None else loss.sum()
 
 
 def graph_tensors(graph: dict) -> List[Tensor]:

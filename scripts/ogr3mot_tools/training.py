@@ -3,6 +3,7 @@ at every iteration, normalisation statistics, export to TorchScript."""
 import argparse
 import csv
 import json
+import math
 import random
 import subprocess
 from dataclasses import asdict, dataclass, field
@@ -13,8 +14,8 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from .nmp import (DETECTION_DIM, DETECTION_EDGE_DIM, TRACK_DIM, TRACK_EDGE_DIM, NmpNetwork, focal_loss,
-                  graph_tensors)
+from .nmp import (CLASSES, DETECTION_CLASS_COLUMNS, DETECTION_DIM, DETECTION_EDGE_DIM, TRACK_DIM,
+                  TRACK_EDGE_DIM, NmpNetwork, focal_loss, graph_tensors)
 
 Graph = Dict[str, np.ndarray]
 
@@ -32,6 +33,14 @@ class TrainingConfig:
     decoupled_weight_decay: bool = True
     focal_gamma: float = 1.0       # paper: focal loss with "beta" = 1
     use_focal_loss: bool = True
+    # "constant" (the paper) or "cosine": the rate falls from learning_rate to 0 over the run,
+    # so the last weights are not one noisy step of a constant-rate walk.
+    lr_schedule: str = "constant"
+    # Per-class loss weights (count_mean / count_class) ** power over the detections of the
+    # first epoch, scaled to mean 1 per detection; an edge takes its detection's class.
+    # 0 = every element alike (the paper). Cars outnumber pedestrians and cyclists many times.
+    class_balance_power: float = 0.0
+    class_weights: List[float] = field(default_factory=list)  # per CLASSES entry, set by train
     seed: int = 0
     history: List[float] = field(default_factory=list)  # mean loss per epoch
     # Per epoch, per head (detection, detection_edge, track_edge): accuracy, precision and recall
@@ -68,22 +77,58 @@ def fit_normalisers(model: NmpNetwork, graphs: Sequence[Graph]) -> None:
         normaliser.fit(torch.cat(rows, 0))
 
 
+def detection_classes(detection_features: torch.Tensor) -> torch.Tensor:
+    return detection_features[:, DETECTION_CLASS_COLUMNS].argmax(1)
+
+
+def class_weights(graphs: Sequence[Graph], power: float) -> List[float]:
+    """(count_mean / count_class) ** power per class present, scaled so that the mean weight
+    over all detections is 1; classes absent from the graphs get weight 1."""
+    rows = [torch.as_tensor(g["detection_features"], dtype=torch.float32).reshape(-1, DETECTION_DIM)
+            for g in graphs]
+    counts = torch.bincount(detection_classes(torch.cat(rows, 0)), minlength=len(CLASSES)).double()
+    present = counts > 0
+    weights = torch.ones(len(CLASSES), dtype=torch.float64)
+    weights[present] = (counts[present].mean() / counts[present]) ** power
+    weights[present] *= counts[present].sum() / (weights[present] * counts[present]).sum()
+    return weights.tolist()
+
+
+def element_weights(inputs: List[torch.Tensor], config: TrainingConfig) -> List[Optional[torch.Tensor]]:
+    """Loss weight of each detection, detection edge (its source's class) and track edge (its
+    detection's class); None when the classes are not balanced."""
+    if not config.class_weights:
+        return [None, None, None]
+    table = torch.tensor(config.class_weights, dtype=torch.float32, device=inputs[0].device)
+    per_detection = table[detection_classes(inputs[0])]
+    return [per_detection, per_detection[inputs[4]], per_detection[inputs[7]]]
+
+
 def batch_loss(model: NmpNetwork, inputs: List[torch.Tensor], labels: List[torch.Tensor],
                config: TrainingConfig) -> torch.Tensor:
     """Loss of every classification at every iteration (Sec. 3.2), each task normalised by its
     element count."""
-    total = torch.zeros(())
+    total = torch.zeros((), device=inputs[0].device)
     per_iteration = model.logits_per_iteration(*inputs)
+    weights = element_weights(inputs, config)
     for logits in per_iteration:
-        for output, target in zip(logits, labels):
+        for output, target, weight in zip(logits, labels, weights):
             if target.numel() == 0:
                 continue
             if config.use_focal_loss:
-                loss = focal_loss(output, target, config.focal_gamma)
+                loss = focal_loss(output, target, config.focal_gamma, weight)
             else:
-                loss = torch.nn.functional.binary_cross_entropy_with_logits(output, target, reduction="sum")
+                loss = torch.nn.functional.binary_cross_entropy_with_logits(output, target, weight=weight,
+                                                                            reduction="sum")
             total = total + loss / target.numel()
     return total / len(per_iteration)
+
+
+def scheduled_rate(config: TrainingConfig, progress: float) -> float:
+    """Learning rate at progress in [0, 1) of the run."""
+    if config.lr_schedule == "cosine":
+        return config.learning_rate * 0.5 * (1.0 + math.cos(math.pi * progress))
+    return config.learning_rate
 
 
 HEADS = ("detection", "detection_edge", "track_edge")
@@ -133,13 +178,18 @@ def train(model: NmpNetwork, graphs_of_epoch: Callable[[int], List[Graph]], conf
     else:
         first = graphs_of_epoch(0)
         fit_normalisers(model, first)
+        if config.class_balance_power:
+            config.class_weights = class_weights(first, config.class_balance_power)
+            print("class weights: " + ", ".join(f"{c} {w:.2f}" for c, w in zip(CLASSES, config.class_weights)))
     for epoch in range(start_epoch, config.epochs):
         graphs = first if epoch == 0 and first is not None else graphs_of_epoch(epoch)
         graphs = [g for g in graphs if len(g["detection_features"]) > 0]
         random.shuffle(graphs)
         losses = []
         batches = range(0, len(graphs), config.batch_size)
-        for start in tqdm(batches, desc=f"epoch {epoch + 1}/{config.epochs}", leave=False):
+        for step, start in enumerate(tqdm(batches, desc=f"epoch {epoch + 1}/{config.epochs}", leave=False)):
+            for group in optimiser.param_groups:
+                group["lr"] = scheduled_rate(config, (epoch + step / len(batches)) / config.epochs)
             inputs, labels = collate(graphs[start:start + config.batch_size])
             inputs = [x.to(device) for x in inputs]
             labels = [y.to(device) for y in labels]
@@ -201,6 +251,7 @@ def resume(path: Path, model: NmpNetwork, optimiser: torch.optim.Optimizer, conf
     optimiser.load_state_dict(state["optimiser"])
     config.history[:] = state["config"]["history"]
     config.head_metrics[:] = state["config"]["head_metrics"]
+    config.class_weights[:] = state["config"].get("class_weights", [])
     random.setstate(state["python_random"])
     torch.set_rng_state(state["torch_random"])
     return len(config.history)

@@ -13,7 +13,8 @@ from ogr3mot_tools.nmp import NmpNetwork
 from ogr3mot_tools.sequence import write_sequence
 from ogr3mot_tools.shortcut import shortcut_statistics
 from ogr3mot_tools.synthetic import DetectorModel, SceneConfig, generate_scene
-from ogr3mot_tools.training import TrainingConfig, add_graph_arguments, epoch_graphs, make_optimiser
+from ogr3mot_tools.training import (TrainingConfig, add_graph_arguments, batch_loss, class_weights, collate,
+                                    epoch_graphs, make_optimiser, scheduled_rate)
 
 CONFIG = REPO_ROOT / "config" / "tracker.yaml"
 
@@ -46,6 +47,49 @@ def test_coupled_weight_decay_is_the_adam_step_on_an_l2_gradient() -> None:
     moved = (weight - after["encode_detection.0.weight"]).abs()
     nonzero = weight.abs() > 1e-3
     assert torch.allclose(moved[nonzero], torch.full_like(moved[nonzero], 5e-4), rtol=1e-3)
+
+
+def one_hot_graph(classes: list[int]) -> dict:
+    """Detections of the given classes (CLASSES indices) and one edge from each to the first."""
+    features = torch.zeros(len(classes), 19)
+    for row, c in enumerate(classes):
+        features[row, 10 + c] = 1.0
+    n = len(classes)
+    return {"detection_features": features.numpy(), "track_features": torch.zeros(0, 15).numpy(),
+            "detection_edge_features": torch.rand(n - 1, 11).numpy(), "track_edge_features": torch.zeros(0, 3).numpy(),
+            "detection_edge_source": torch.arange(1, n).numpy(), "detection_edge_target": torch.zeros(n - 1).numpy(),
+            "track_edge_track_node": torch.zeros(0).numpy(), "track_edge_detection": torch.zeros(0).numpy(),
+            "label_detection": torch.ones(n).numpy(), "label_detection_edge": torch.zeros(n - 1).numpy(),
+            "label_track_edge": torch.zeros(0).numpy()}
+
+
+def test_class_weights_favour_rare_classes_and_average_one_per_detection() -> None:
+    car, pedestrian = 2, 4
+    classes = [car] * 9 + [pedestrian]
+    weights = class_weights([one_hot_graph(classes)], power=1.0)
+    assert weights[pedestrian] / weights[car] == pytest.approx(9.0)
+    assert sum(weights[c] for c in classes) / len(classes) == pytest.approx(1.0)
+    assert weights[0] == 1.0  # absent class
+    assert class_weights([one_hot_graph(classes)], power=0.0)[car] == pytest.approx(1.0)
+
+
+def test_balanced_loss_weighs_each_element_by_its_class() -> None:
+    # One detection per class pair; with weights, the loss is the weighted sum of the same terms.
+    torch.manual_seed(1)
+    model = NmpNetwork(iterations=0)
+    inputs, labels = collate([one_hot_graph([2, 4, 4])])
+    plain = batch_loss(model, inputs, labels, TrainingConfig())
+    unit = batch_loss(model, inputs, labels, TrainingConfig(class_weights=[1.0] * 7))
+    doubled = batch_loss(model, inputs, labels, TrainingConfig(class_weights=[2.0] * 7))
+    assert torch.allclose(plain, unit) and torch.allclose(doubled, 2 * plain)
+
+
+def test_cosine_schedule_falls_from_the_rate_to_zero() -> None:
+    config = TrainingConfig(learning_rate=1e-3, lr_schedule="cosine")
+    assert scheduled_rate(config, 0.0) == pytest.approx(1e-3)
+    assert scheduled_rate(config, 0.5) == pytest.approx(5e-4)
+    assert scheduled_rate(config, 0.999) < 1e-8
+    assert scheduled_rate(TrainingConfig(learning_rate=1e-3), 0.9) == 1e-3
 
 
 def test_node_self_input_gives_isolated_detections_their_own_score() -> None:
