@@ -7,140 +7,238 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib std_msgs geometry_msgs visualization_msgs diagnostic_updater
-  message_filters std_srvs tf2 tf2_ros tf2_eigen roslib message_generation cv_bridge sensor_msgs)
-find_package(Eigen3 REQUIRED)
-find_package(PCL REQUIRED COMPONENTS common kdtree search)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(yaml-cpp REQUIRED)
-find_package(Threads REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
-# Debian's libtorch-dev by default; any other libtorch through -DTorch_DIR=<prefix>/share/cmake/Torch.
-find_package(Torch REQUIRED)
+# ---- components -------------------------------------------------------------------------------
+# catkin_make builds everything (OGR3MOT_WITH_ROS, the default). Plain CMake without ROS:
+#   cmake -S . -B build -DOGR3MOT_WITH_ROS=OFF [-DTorch_DIR=...]
+# builds the core, the torch classifier and the CLIs, each optional component only where its
+# dependency is found; a summary line says what was built and why (docs/architecture.md).
+option(OGR3MOT_WITH_ROS "the ROS 1 layer (messages, nodelets, rostests) through catkin" ON)
+option(OGR3MOT_DEVICE_CHECKS "the GPU machine's checks of the torch classifier (test/device)" OFF)
+set(OGR3MOT_COMPONENTS "")
+# OGR3MOT_WITH_<name>: ON when every variable named after `what` is true (its dependencies
+# found), unless the cache option turns it off.
+macro(ogr3mot_component name what)
+  option(OGR3MOT_WITH_${name} "${what}, where its dependencies are found" ON)
+  set(ogr3mot_reason "built")
+  if(NOT OGR3MOT_WITH_${name})
+    set(ogr3mot_reason "turned off")
+  else()
+    foreach(ogr3mot_needed ${ARGN})
+      if(NOT ${ogr3mot_needed})
+        set(OGR3MOT_WITH_${name} OFF)
+        set(ogr3mot_reason "needs ${ogr3mot_needed}")
+      endif()
+    endforeach()
+  endif()
+  list(APPEND OGR3MOT_COMPONENTS "${name}: ${OGR3MOT_WITH_${name}} (${ogr3mot_reason})")
+endmacro()
 
-if(TARGET torch_cuda OR TORCH_CUDA_LIBRARIES)
-  set(OGR3MOT_WITH_CUDA ON)
-else()
-  set(OGR3MOT_WITH_CUDA OFF)
+if(OGR3MOT_WITH_ROS)
+  find_package(catkin REQUIRED COMPONENTS
+    roscpp nodelet pluginlib std_msgs geometry_msgs visualization_msgs diagnostic_updater
+    message_filters std_srvs tf2 tf2_ros tf2_eigen roslib message_generation cv_bridge sensor_msgs)
 endif()
-message(STATUS "ogr3mot: libtorch ${Torch_VERSION} from ${Torch_DIR}, CUDA: ${OGR3MOT_WITH_CUDA}")
+find_package(Eigen3 QUIET)
+find_package(PCL QUIET COMPONENTS common kdtree search)
+find_package(nlohmann_json 3 QUIET)
+find_package(yaml-cpp QUIET)
+find_package(Threads REQUIRED)
+# Debian's libtorch-dev by default; any other libtorch through -DTorch_DIR=<prefix>/share/cmake/Torch.
+find_package(Torch QUIET)
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs videoio)
+find_package(Python3 QUIET COMPONENTS Interpreter Development)
+find_package(pybind11 CONFIG QUIET)
 
-add_message_files(FILES
-  Detection3D.msg
-  Detection3DArray.msg
-  Track3D.msg
-  Track3DArray.msg)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+ogr3mot_component(CORE "the tracker core and the offline CLI (Eigen, PCL, yaml-cpp, nlohmann_json)"
+                  Eigen3_FOUND PCL_FOUND nlohmann_json_FOUND yaml-cpp_FOUND)
+ogr3mot_component(TORCH "the NMP classifier (libtorch)" Torch_FOUND)
+ogr3mot_component(BEV "bird's-eye views (OpenCV)" OGR3MOT_WITH_CORE OpenCV_FOUND)
+ogr3mot_component(PYTHON "the Python bindings used by training (pybind11)"
+                  OGR3MOT_WITH_CORE OGR3MOT_WITH_TORCH pybind11_FOUND)
+set(OGR3MOT_WITH_CUDA OFF)
+if(OGR3MOT_WITH_TORCH AND (TARGET torch_cuda OR TORCH_CUDA_LIBRARIES))
+  set(OGR3MOT_WITH_CUDA ON)
+endif()
+list(APPEND OGR3MOT_COMPONENTS "CUDA: ${OGR3MOT_WITH_CUDA} (from the libtorch found)")
+if(OGR3MOT_WITH_ROS AND NOT (OGR3MOT_WITH_CORE AND OGR3MOT_WITH_BEV))
+  message(FATAL_ERROR "ogr3mot: the ROS layer needs the core and OpenCV: ${OGR3MOT_COMPONENTS}")
+endif()
+list(APPEND OGR3MOT_COMPONENTS "ROS: ${OGR3MOT_WITH_ROS}")
+string(REPLACE ";" "; " ogr3mot_summary "${OGR3MOT_COMPONENTS}")
+message(STATUS "ogr3mot components: ${ogr3mot_summary}")
+if(OGR3MOT_WITH_TORCH)
+  message(STATUS "ogr3mot: libtorch ${Torch_VERSION} from ${Torch_DIR}")
+endif()
 
-catkin_package(
-  INCLUDE_DIRS include
-  LIBRARIES ogr3mot_core ogr3mot_torch ogr3mot_bev
-  CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs sensor_msgs visualization_msgs message_runtime
-  DEPENDS EIGEN3 PCL)
+if(OGR3MOT_WITH_ROS)
+  add_message_files(FILES
+    Detection3D.msg
+    Detection3DArray.msg
+    Track3D.msg
+    Track3DArray.msg)
+  generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+  catkin_package(
+    INCLUDE_DIRS include
+    LIBRARIES ogr3mot_base ogr3mot_core ogr3mot_torch ogr3mot_pipeline ogr3mot_bev
+    CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs sensor_msgs visualization_msgs message_runtime
+    DEPENDS EIGEN3 PCL)
+  set(OGR3MOT_LIB_DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  set(OGR3MOT_BIN_DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  set(OGR3MOT_INCLUDE_DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+  set(OGR3MOT_SHARE_DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+  set(OGR3MOT_PYTHON_OUTPUT ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION})
+  set(OGR3MOT_PYTHON_DESTINATION ${CATKIN_GLOBAL_PYTHON_DESTINATION})
+else()
+  include(GNUInstallDirs)
+  set(OGR3MOT_LIB_DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  set(OGR3MOT_BIN_DESTINATION ${CMAKE_INSTALL_BINDIR})
+  set(OGR3MOT_INCLUDE_DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ogr3mot)
+  set(OGR3MOT_SHARE_DESTINATION ${CMAKE_INSTALL_DATADIR}/ogr3mot)
+  set(OGR3MOT_PYTHON_OUTPUT ${CMAKE_BINARY_DIR}/python)
+  set(OGR3MOT_PYTHON_DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
+endif()
+set(ogr3mot_installed "")
 
-# ---- ROS-free core ---------------------------------------------------------------------------
-add_library(ogr3mot_core
-  src/assignment_search.cpp
-  src/box.cpp
-  src/classifier_factory.cpp
-  src/detection_validator.cpp
-  src/duplicate_suppressor.cpp
-  src/frame_budget.cpp
-  src/frame_index.cpp
-  src/frame_window.cpp
-  src/graph_builder.cpp
-  src/heuristic_classifier.cpp
-  src/kalman_bank.cpp
+# ---- graph types, logging, device names: what every other target shares (no dependencies) ---
+add_library(ogr3mot_base
+  src/compute_device.cpp
   src/log_sink.cpp
   src/object_class.cpp
-  src/oracle_classifier.cpp
-  src/pipeline_config.cpp
-  src/sequence_io.cpp
-  src/track_record.cpp
-  src/track_updater.cpp
-  src/tracker.cpp
-  src/tracking_graph.cpp
-  src/training_graphs.cpp
-  src/tracking_results_reader.cpp
-  src/tracking_results_writer.cpp)
-target_include_directories(ogr3mot_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  ${EIGEN3_INCLUDE_DIR} ${PCL_INCLUDE_DIRS})
-target_link_libraries(ogr3mot_core PUBLIC ${PCL_LIBRARIES} nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp)
-target_compile_options(ogr3mot_core PRIVATE -Wall -Wextra)
+  src/tracking_graph.cpp)
+target_include_directories(ogr3mot_base PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_compile_options(ogr3mot_base PRIVATE -Wall -Wextra)
+list(APPEND ogr3mot_installed ogr3mot_base)
 
-# ---- libtorch boundary (the only code that sees torch) ----------------------------------------
-add_library(ogr3mot_torch
-  src/nmp_classifier.cpp
-  src/pipeline_classifier.cpp
-  src/torch_model.cpp)
-target_link_libraries(ogr3mot_torch PUBLIC ogr3mot_core ${TORCH_LIBRARIES})
-target_compile_options(ogr3mot_torch PRIVATE -Wall -Wextra)
-if(OGR3MOT_WITH_CUDA)
-  target_compile_definitions(ogr3mot_torch PUBLIC OGR3MOT_WITH_CUDA)
-  # An --as-needed linker drops libtorch_cuda (nothing references it directly), and then
-  # torch::cuda::is_available() is false at run time.
-  target_link_options(ogr3mot_torch PUBLIC "LINKER:--no-as-needed")
+# ---- ROS-free core ---------------------------------------------------------------------------
+if(OGR3MOT_WITH_CORE)
+  add_library(ogr3mot_core
+    src/assignment_search.cpp
+    src/box.cpp
+    src/classifier_factory.cpp
+    src/detection_validator.cpp
+    src/duplicate_suppressor.cpp
+    src/frame_budget.cpp
+    src/frame_index.cpp
+    src/frame_window.cpp
+    src/graph_builder.cpp
+    src/heuristic_classifier.cpp
+    src/kalman_bank.cpp
+    src/oracle_classifier.cpp
+    src/pipeline_config.cpp
+    src/sequence_io.cpp
+    src/track_record.cpp
+    src/track_updater.cpp
+    src/tracker.cpp
+    src/training_graphs.cpp
+    src/tracking_results_reader.cpp
+    src/tracking_results_writer.cpp)
+  # Public headers need Eigen; PCL, yaml-cpp and the JSON library stay inside the implementation.
+  target_include_directories(ogr3mot_core PUBLIC ${EIGEN3_INCLUDE_DIR} PRIVATE ${PCL_INCLUDE_DIRS})
+  target_link_libraries(ogr3mot_core PUBLIC ogr3mot_base
+    PRIVATE ${PCL_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json)
+  target_compile_options(ogr3mot_core PRIVATE -Wall -Wextra)
+  list(APPEND ogr3mot_installed ogr3mot_core)
+endif()
+
+# ---- libtorch boundary (the only code that sees torch; needs no PCL) --------------------------
+if(OGR3MOT_WITH_TORCH)
+  add_library(ogr3mot_torch
+    src/nmp_classifier.cpp
+    src/torch_model.cpp)
+  target_link_libraries(ogr3mot_torch PUBLIC ogr3mot_base PRIVATE ${TORCH_LIBRARIES})
+  target_compile_options(ogr3mot_torch PRIVATE -Wall -Wextra)
+  if(OGR3MOT_WITH_CUDA)
+    target_compile_definitions(ogr3mot_torch PRIVATE OGR3MOT_WITH_CUDA)
+    # An --as-needed linker drops libtorch_cuda (nothing references it directly), and then
+    # torch::cuda::is_available() is false at run time.
+    target_link_options(ogr3mot_torch PUBLIC "LINKER:--no-as-needed")
+  endif()
+  list(APPEND ogr3mot_installed ogr3mot_torch)
+  if(OGR3MOT_DEVICE_CHECKS)
+    add_subdirectory(test/device)
+  endif()
+endif()
+
+if(OGR3MOT_WITH_CORE)
+  # Every classifier a config can name; "nmp" only where the torch classifier is built.
+  add_library(ogr3mot_pipeline src/pipeline_classifier.cpp)
+  target_link_libraries(ogr3mot_pipeline PUBLIC ogr3mot_core)
+  if(OGR3MOT_WITH_TORCH)
+    target_link_libraries(ogr3mot_pipeline PRIVATE ogr3mot_torch)
+    target_compile_definitions(ogr3mot_pipeline PRIVATE OGR3MOT_WITH_TORCH)
+  endif()
+  target_compile_options(ogr3mot_pipeline PRIVATE -Wall -Wextra)
+
+  add_executable(ogr3mot_track src/ogr3mot_track_main.cpp)
+  target_link_libraries(ogr3mot_track ogr3mot_pipeline nlohmann_json::nlohmann_json Threads::Threads)
+  target_compile_options(ogr3mot_track PRIVATE -Wall -Wextra)
+  target_include_directories(ogr3mot_track PRIVATE src)
+  list(APPEND ogr3mot_installed ogr3mot_pipeline ogr3mot_track)
 endif()
 
 # ---- Python bindings (training uses the deployment graph builder) ----------------------------
-find_package(Python3 COMPONENTS Interpreter Development REQUIRED)
-find_package(pybind11 CONFIG REQUIRED)
-pybind11_add_module(ogr3mot_py src/python_bindings.cpp)
-target_link_libraries(ogr3mot_py PRIVATE ogr3mot_torch)
-set_target_properties(ogr3mot_py PROPERTIES
-  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION})
-install(TARGETS ogr3mot_py LIBRARY DESTINATION ${CATKIN_GLOBAL_PYTHON_DESTINATION})
+if(OGR3MOT_WITH_PYTHON)
+  pybind11_add_module(ogr3mot_py src/python_bindings.cpp)
+  target_link_libraries(ogr3mot_py PRIVATE ogr3mot_pipeline ogr3mot_torch)
+  set_target_properties(ogr3mot_py PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${OGR3MOT_PYTHON_OUTPUT})
+  install(TARGETS ogr3mot_py LIBRARY DESTINATION ${OGR3MOT_PYTHON_DESTINATION})
+endif()
 
 # ---- bird's-eye views (OpenCV), for the BevImageNodelet and ogr3mot_bev -----------------------
-add_library(ogr3mot_bev src/bev_renderer.cpp)
-target_link_libraries(ogr3mot_bev PUBLIC ogr3mot_core ${OpenCV_LIBS})
-target_include_directories(ogr3mot_bev PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_compile_options(ogr3mot_bev PRIVATE -Wall -Wextra)
-
-# ---- offline CLIs ---------------------------------------------------------------------------
-add_executable(ogr3mot_track src/ogr3mot_track_main.cpp)
-target_link_libraries(ogr3mot_track ogr3mot_torch Threads::Threads)
-target_compile_options(ogr3mot_track PRIVATE -Wall -Wextra)
-target_include_directories(ogr3mot_track PRIVATE src)
-add_executable(ogr3mot_bev_tool src/ogr3mot_bev_main.cpp)
-set_target_properties(ogr3mot_bev_tool PROPERTIES OUTPUT_NAME ogr3mot_bev)
-target_link_libraries(ogr3mot_bev_tool ogr3mot_bev)
-target_include_directories(ogr3mot_bev_tool PRIVATE src)
-target_compile_options(ogr3mot_bev_tool PRIVATE -Wall -Wextra)
+if(OGR3MOT_WITH_BEV)
+  add_library(ogr3mot_bev src/bev_renderer.cpp)
+  target_link_libraries(ogr3mot_bev PUBLIC ogr3mot_core ${OpenCV_LIBS})
+  target_include_directories(ogr3mot_bev PUBLIC ${OpenCV_INCLUDE_DIRS})
+  target_compile_options(ogr3mot_bev PRIVATE -Wall -Wextra)
+  add_executable(ogr3mot_bev_tool src/ogr3mot_bev_main.cpp)
+  set_target_properties(ogr3mot_bev_tool PROPERTIES OUTPUT_NAME ogr3mot_bev)
+  target_link_libraries(ogr3mot_bev_tool ogr3mot_bev)
+  target_include_directories(ogr3mot_bev_tool PRIVATE src)
+  target_compile_options(ogr3mot_bev_tool PRIVATE -Wall -Wextra)
+  list(APPEND ogr3mot_installed ogr3mot_bev ogr3mot_bev_tool)
+endif()
 
 # ---- ROS layer ------------------------------------------------------------------------------
-add_library(ogr3mot_nodelets
-  nodelets/bev_image.cpp
-  nodelets/bev_image_nodelet.cpp
-  nodelets/detection_filter.cpp
-  nodelets/detection_filter_nodelet.cpp
-  nodelets/marker_nodelet.cpp
-  nodelets/message_conversions.cpp
-  nodelets/track_markers.cpp
-  nodelets/tracker_nodelet.cpp
-  nodelets/tracker_ros.cpp)
-target_include_directories(ogr3mot_nodelets PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(ogr3mot_nodelets ogr3mot_torch ogr3mot_bev ${catkin_LIBRARIES} Threads::Threads)
-add_dependencies(ogr3mot_nodelets ${PROJECT_NAME}_generate_messages_cpp)
-target_compile_options(ogr3mot_nodelets PRIVATE -Wall -Wextra)
+if(OGR3MOT_WITH_ROS)
+  add_library(ogr3mot_nodelets
+    nodelets/bev_image.cpp
+    nodelets/bev_image_nodelet.cpp
+    nodelets/detection_filter.cpp
+    nodelets/detection_filter_nodelet.cpp
+    nodelets/marker_nodelet.cpp
+    nodelets/message_conversions.cpp
+    nodelets/track_markers.cpp
+    nodelets/tracker_nodelet.cpp
+    nodelets/tracker_ros.cpp)
+  target_include_directories(ogr3mot_nodelets PUBLIC ${catkin_INCLUDE_DIRS})
+  target_link_libraries(ogr3mot_nodelets ogr3mot_pipeline ogr3mot_bev ${catkin_LIBRARIES}
+    Threads::Threads)
+  add_dependencies(ogr3mot_nodelets ${PROJECT_NAME}_generate_messages_cpp)
+  target_compile_options(ogr3mot_nodelets PRIVATE -Wall -Wextra)
 
-add_executable(ogr3mot_tracker_node nodelets/tracker_node.cpp)
-target_link_libraries(ogr3mot_tracker_node ogr3mot_nodelets)
+  add_executable(ogr3mot_tracker_node nodelets/tracker_node.cpp)
+  target_link_libraries(ogr3mot_tracker_node ogr3mot_nodelets)
+  list(APPEND ogr3mot_installed ogr3mot_nodelets ogr3mot_tracker_node)
+  install(FILES nodelet_plugins.xml DESTINATION ${OGR3MOT_SHARE_DESTINATION})
+  install(DIRECTORY launch rviz DESTINATION ${OGR3MOT_SHARE_DESTINATION})
+endif()
 
 # ---- install ---------------------------------------------------------------------------------
-install(TARGETS ogr3mot_core ogr3mot_torch ogr3mot_bev ogr3mot_nodelets ogr3mot_track ogr3mot_bev_tool
-  ogr3mot_tracker_node
-  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY include/ogr3mot/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(DIRECTORY launch config rviz models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(TARGETS ${ogr3mot_installed}
+  ARCHIVE DESTINATION ${OGR3MOT_LIB_DESTINATION}
+  LIBRARY DESTINATION ${OGR3MOT_LIB_DESTINATION}
+  RUNTIME DESTINATION ${OGR3MOT_BIN_DESTINATION})
+install(DIRECTORY include/ogr3mot/ DESTINATION ${OGR3MOT_INCLUDE_DESTINATION})
+install(DIRECTORY config models DESTINATION ${OGR3MOT_SHARE_DESTINATION})
 
 # ---- tests -----------------------------------------------------------------------------------
-if(CATKIN_ENABLE_TESTING)
-  add_subdirectory(test)
+if(OGR3MOT_WITH_ROS)
+  if(CATKIN_ENABLE_TESTING)
+    add_subdirectory(test)
+  endif()
+else()
+  include(CTest)
+  if(BUILD_TESTING)
+    add_subdirectory(test)
+  endif()
 endif()

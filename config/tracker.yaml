@@ -29,6 +29,7 @@ updater:
   node_threshold: 0.5           # paper: active at >= 0.5
   edge_threshold: 0.5
   birth_threshold: 1.0          # ours: above this a detection starts a track at once (1 = paper's two steps)
+  output_preliminary: false     # ours: also report preliminary detections (under their future track id)
   max_time_since_update: 1.5    # termination (paper: 3 steps at 2 Hz = 1.5 s)
   max_candidates_per_frame: 6   # bounds Algorithm 1's exhaustive search
   seed: 0                       # random tie-break of Algorithm 1

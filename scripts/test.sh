@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds ogr3mot in a catkin workspace outside the source tree and runs ALL tests: GoogleTest unit
-# tests, rostests (through catkin's run_tests) and pytest. Ends with one summary line:
+# tests, rostests (through catkin's run_tests), pytest, the core's tests in a plain-CMake build
+# without ROS, and the sanitizer step. Ends with one summary line:
 #   ogr3mot tests: N passed, M failed
 # and exits non-zero if anything failed or did not run.
 # Usage: scripts/test.sh            (set-up is scripts/setup.sh; README runs both)
@@ -42,6 +43,9 @@ OGR3MOT_DEVEL="${workspace}/devel" "${venv_dir}/bin/python" -m pytest -q -p no:c
   --junitxml="${results_dir}/ogr3mot/pytest.xml" || pytest_status=$?
 [ "$pytest_status" -le 1 ] || log "pytest exited with status ${pytest_status}"
 
+log "building the core, torch classifier and CLI with plain CMake, no ROS (scripts/build_plain.sh)"
+"${repo_root}/scripts/build_plain.sh" "${results_dir}/ogr3mot" || log "plain-CMake step failed"
+
 log "running the core gtests and CLI cases under ASan + UBSan (scripts/sanitize.sh)"
 sanitize_start=$(date +%s)
 "${repo_root}/scripts/sanitize.sh" "${results_dir}/ogr3mot" || log "sanitizer step failed"
@@ -57,5 +61,5 @@ for source in "${repo_root}"/test/unit/test_*.cpp; do
   expected+=(--expect "gtest-$(basename "$source" .cpp)")
   [ "$(basename "$source" .cpp)" = test_torch_model ] || expected+=(--expect "sanitize-$(basename "$source" .cpp)")
 done
-expected+=(--expect sanitize-cli)
+expected+=(--expect sanitize-cli --expect plain-ctest)
 "${venv_dir}/bin/python" "${repo_root}/scripts/summarize_test_results.py" "$results_dir" "${expected[@]}"

@@ -1,4 +1,4 @@
-#include "ogr3mot/frame_index.h"
+#include "frame_index.h"
 
 #include <pcl/search/impl/flann_search.hpp>
 

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
+
+#include "frame_index.h"
 
 namespace ogr3mot {
 
@@ -36,14 +39,84 @@ const pcl::Indices kAllPoints;
 
 }  // namespace
 
-GraphBuilder::GraphBuilder(GraphBuilderConfig config) : config_(std::move(config)) {}
+// The builder's state: the per-frame indices (KD-trees) and the buffers reused frame to frame.
+class GraphBuilder::Impl {
+ public:
+  explicit Impl(GraphBuilderConfig config) : config_(std::move(config)) {}
 
+  void build(const FrameWindow& window, const std::vector<TrackRecord>& tracks,
+             TrackingGraph& graph);
+  double detectionEdgeGate(ObjectClass object_class, double dt) const;
+  const GraphBuilderConfig& config() const { return config_; }
+  std::uint64_t droppedEdges() const { return dropped_edges_; }
+
+ private:
+  using Neighbours = std::vector<pcl::Indices>;  // per query point, indices into a tree's cloud
+  // The track nodes of one class in one frame slot, queried together against each detection
+  // class they may join.
+  struct TrackNodeGroup {
+    pcl::PointCloud<pcl::PointXYZ> points;
+    std::array<Neighbours, kNumObjectClasses> neighbours;  // by detection class
+  };
+  TrackNodeGroup& groupOf(std::size_t class_index, std::size_t slot) {
+    return track_groups_[slot * kNumObjectClasses + class_index];
+  }
+
+  void indexWindow(const FrameWindow& window);
+  FrameIndex& indexOf(const WindowFrame& frame, const FrameWindow& window);
+  const FrameIndex::EdgesFrom& edgesBetween(const FrameWindow& window, std::size_t earlier,
+                                            std::size_t later);
+  void searchDetectionEdges(const WindowFrame& earlier, const FrameIndex& earlier_index,
+                            const WindowFrame& later, FrameIndex& later_index);
+  void addDetectionNodes(const FrameWindow& window, TrackingGraph& graph);
+  void addTrackNodes(const FrameWindow& window, const std::vector<TrackRecord>& tracks,
+                     TrackingGraph& graph);
+  void addDetectionEdges(const FrameWindow& window, TrackingGraph& graph);
+  bool joinsTrackEdge(ObjectClass track_class, std::size_t detection_class) const;
+  void searchTrackEdges(std::size_t num_slots);
+  void addTrackEdges(TrackingGraph& graph);
+  // Cuts each point's neighbours beyond max_edges_per_node to the nearest ones.
+  void keepNearest(Neighbours& neighbours, const std::vector<std::vector<float>>& squared_distances);
+
+  GraphBuilderConfig config_;
+  // One per frame of the window and spare ones to reuse; a deque so references stay valid.
+  std::deque<FrameIndex> frame_indices_;
+  std::vector<FrameIndex*> slot_index_;         // the index of each window slot
+  std::vector<std::int64_t> slot_first_node_;  // the first detection node of each slot
+  std::vector<const Detection*> node_detection_;
+  Eigen::Vector3d center_ = Eigen::Vector3d::Zero();
+  std::vector<Box3D> track_node_box_;
+  std::vector<ObjectClass> track_node_class_;
+  std::vector<std::size_t> track_node_row_;    // the node's point in its TrackNodeGroup
+  std::vector<TrackNodeGroup> track_groups_;   // [slot][class], flattened
+  Neighbours neighbours_;
+  std::vector<std::vector<float>> squared_distances_;
+  std::vector<std::size_t> nearest_;  // scratch of keepNearest
+  std::uint64_t dropped_edges_ = 0;
+};
+
+GraphBuilder::GraphBuilder(GraphBuilderConfig config)
+    : impl_(std::make_unique<Impl>(std::move(config))) {}
+GraphBuilder::~GraphBuilder() = default;
+GraphBuilder::GraphBuilder(GraphBuilder&&) noexcept = default;
+GraphBuilder& GraphBuilder::operator=(GraphBuilder&&) noexcept = default;
+
+void GraphBuilder::build(const FrameWindow& window, const std::vector<TrackRecord>& tracks,
+                         TrackingGraph& graph) {
+  impl_->build(window, tracks, graph);
+}
+const GraphBuilderConfig& GraphBuilder::config() const { return impl_->config(); }
+std::uint64_t GraphBuilder::droppedEdges() const { return impl_->droppedEdges(); }
 double GraphBuilder::detectionEdgeGate(ObjectClass object_class, double dt) const {
+  return impl_->detectionEdgeGate(object_class, dt);
+}
+
+double GraphBuilder::Impl::detectionEdgeGate(ObjectClass object_class, double dt) const {
   const ClassGate& gate = config_.gates[classIndex(object_class)];
   return gate.max_speed * std::abs(dt) + gate.detection_margin;
 }
 
-void GraphBuilder::build(const FrameWindow& window, const std::vector<TrackRecord>& tracks,
+void GraphBuilder::Impl::build(const FrameWindow& window, const std::vector<TrackRecord>& tracks,
                          TrackingGraph& graph) {
   graph.clear();
   graph.num_frames = static_cast<int>(window.size());
@@ -55,14 +128,14 @@ void GraphBuilder::build(const FrameWindow& window, const std::vector<TrackRecor
   addTrackEdges(graph);
 }
 
-void GraphBuilder::indexWindow(const FrameWindow& window) {
+void GraphBuilder::Impl::indexWindow(const FrameWindow& window) {
   slot_index_.clear();
   for (std::size_t slot = 0; slot < window.size(); ++slot) {
     slot_index_.push_back(&indexOf(window.at(slot), window));
   }
 }
 
-FrameIndex& GraphBuilder::indexOf(const WindowFrame& frame, const FrameWindow& window) {
+FrameIndex& GraphBuilder::Impl::indexOf(const WindowFrame& frame, const FrameWindow& window) {
   for (FrameIndex& index : frame_indices_) {
     if (index.uid() == frame.uid) return index;
   }
@@ -80,7 +153,7 @@ FrameIndex& GraphBuilder::indexOf(const WindowFrame& frame, const FrameWindow& w
   return index;
 }
 
-void GraphBuilder::addDetectionNodes(const FrameWindow& window, TrackingGraph& graph) {
+void GraphBuilder::Impl::addDetectionNodes(const FrameWindow& window, TrackingGraph& graph) {
   node_detection_.clear();
   slot_first_node_.clear();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -108,7 +181,7 @@ void GraphBuilder::addDetectionNodes(const FrameWindow& window, TrackingGraph& g
   }
 }
 
-void GraphBuilder::addTrackNodes(const FrameWindow& window, const std::vector<TrackRecord>& tracks,
+void GraphBuilder::Impl::addTrackNodes(const FrameWindow& window, const std::vector<TrackRecord>& tracks,
                                  TrackingGraph& graph) {
   track_node_box_.clear();
   track_node_class_.clear();
@@ -156,7 +229,7 @@ void GraphBuilder::addTrackNodes(const FrameWindow& window, const std::vector<Tr
 
 // Edges between every pair of slots, the newer slot outer: all but the pairs with the newest
 // frame were searched when an earlier graph was built.
-void GraphBuilder::addDetectionEdges(const FrameWindow& window, TrackingGraph& graph) {
+void GraphBuilder::Impl::addDetectionEdges(const FrameWindow& window, TrackingGraph& graph) {
   for (std::size_t later = 1; later < window.size(); ++later) {
     for (std::size_t earlier = 0; earlier < later; ++earlier) {
       const FrameIndex::EdgesFrom& edges = edgesBetween(window, earlier, later);
@@ -170,7 +243,7 @@ void GraphBuilder::addDetectionEdges(const FrameWindow& window, TrackingGraph& g
   }
 }
 
-const FrameIndex::EdgesFrom& GraphBuilder::edgesBetween(const FrameWindow& window,
+const FrameIndex::EdgesFrom& GraphBuilder::Impl::edgesBetween(const FrameWindow& window,
                                                         std::size_t earlier, std::size_t later) {
   const WindowFrame& earlier_frame = window.at(earlier);
   FrameIndex& later_index = *slot_index_[later];
@@ -182,7 +255,7 @@ const FrameIndex::EdgesFrom& GraphBuilder::edgesBetween(const FrameWindow& windo
 // Sec. 3.1 truncation: detections of the same class dt apart are joined only within
 // max_speed * dt + detection_margin. One batched search per class: the earlier frame's
 // detections against the later frame's tree.
-void GraphBuilder::searchDetectionEdges(const WindowFrame& earlier,
+void GraphBuilder::Impl::searchDetectionEdges(const WindowFrame& earlier,
                                         const FrameIndex& earlier_index,
                                         const WindowFrame& later, FrameIndex& later_index) {
   FrameIndex::EdgesFrom& edges = later_index.startEdgesFrom(earlier.uid);
@@ -211,7 +284,7 @@ void GraphBuilder::searchDetectionEdges(const WindowFrame& earlier,
   }
 }
 
-void GraphBuilder::keepNearest(Neighbours& neighbours,
+void GraphBuilder::Impl::keepNearest(Neighbours& neighbours,
                                const std::vector<std::vector<float>>& squared_distances) {
   for (std::size_t point = 0; point < neighbours.size(); ++point) {
     auto& found = neighbours[point];
@@ -230,11 +303,11 @@ void GraphBuilder::keepNearest(Neighbours& neighbours,
   }
 }
 
-bool GraphBuilder::joinsTrackEdge(ObjectClass track_class, std::size_t detection_class) const {
+bool GraphBuilder::Impl::joinsTrackEdge(ObjectClass track_class, std::size_t detection_class) const {
   return !config_.track_edges_same_class_only || detection_class == classIndex(track_class);
 }
 
-void GraphBuilder::searchTrackEdges(std::size_t num_slots) {
+void GraphBuilder::Impl::searchTrackEdges(std::size_t num_slots) {
   for (std::size_t slot = 0; slot < num_slots; ++slot) {
     for (std::size_t track_class = 0; track_class < kNumObjectClasses; ++track_class) {
       TrackNodeGroup& group = groupOf(track_class, slot);
@@ -255,7 +328,7 @@ void GraphBuilder::searchTrackEdges(std::size_t num_slots) {
 }
 
 // Reads the batched results track node by track node, so the edges keep the order of the nodes.
-void GraphBuilder::addTrackEdges(TrackingGraph& graph) {
+void GraphBuilder::Impl::addTrackEdges(TrackingGraph& graph) {
   for (std::size_t k = 0; k < track_node_box_.size(); ++k) {
     const Box3D& box = track_node_box_[k];
     const ObjectClass track_class = track_node_class_[k];

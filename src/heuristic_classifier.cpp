@@ -7,9 +7,6 @@ namespace ogr3mot {
 
 namespace {
 
-constexpr int kOneHotOffset = 10;  // see kDetectionFeatureDim
-constexpr int kTrackOneHotOffset = 8;
-
 ObjectClass classOfRow(const std::vector<float>& features, std::size_t row, int dim, int offset) {
   const float* one_hot = features.data() + row * dim + offset;
   const auto hot = std::max_element(one_hot, one_hot + kNumObjectClasses) - one_hot;
@@ -40,7 +37,7 @@ void HeuristicClassifier::classify(const TrackingGraph& graph, GraphScores& scor
             : std::hypot(f[1], f[2]);
     const ObjectClass object_class =
         classOfRow(graph.detection_features, static_cast<std::size_t>(graph.detection_edge_source[e]),
-                   kDetectionFeatureDim, kOneHotOffset);
+                   kDetectionFeatureDim, kDetectionClassColumn);
     const ClassGate& gate = graph_config_.gates[classIndex(object_class)];
     scores.detection_edge[e] =
         unitClamp(1.0 - residual / (gate.max_speed * dt + gate.detection_margin));
@@ -51,7 +48,7 @@ void HeuristicClassifier::classify(const TrackingGraph& graph, GraphScores& scor
     const double distance = graph.track_edge_features[e * kTrackEdgeFeatureDim];
     const ObjectClass object_class =
         classOfRow(graph.track_features, static_cast<std::size_t>(graph.track_edge_track_node[e]),
-                   kTrackFeatureDim, kTrackOneHotOffset);
+                   kTrackFeatureDim, kTrackClassColumn);
     const double gate = graph_config_.gates[classIndex(object_class)].track_edge_gate;
     scores.track_edge[e] = unitClamp(1.0 - distance / gate);
   }

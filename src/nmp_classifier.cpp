@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "ogr3mot/object_class.h"
+#include "ogr3mot/torch_model.h"
 
 namespace ogr3mot {
 
@@ -84,10 +85,30 @@ std::array<torch::Tensor, 3> checkedOutputs(const c10::IValue& output, const Tra
 
 }  // namespace
 
+class NmpClassifier::Runtime {
+ public:
+  Runtime(const std::string& model_path, ComputeDevice device, LogSink& log)
+      : model(model_path, device, log) {}
+
+  // The model's inputs over the graph's arrays (CPU) or over one staged copy of them (CUDA).
+  std::vector<c10::IValue> inputs(const TrackingGraph& graph) {
+    return model.onCuda() ? inputsOnCuda(graph) : inputsOnCpu(graph);
+  }
+
+  TorchModel model;
+
+ private:
+  std::vector<c10::IValue> inputsOnCpu(const TrackingGraph& graph) const;
+  std::vector<c10::IValue> inputsOnCuda(const TrackingGraph& graph);
+
+  torch::Tensor host_staging_;    // pinned, bytes
+  torch::Tensor device_staging_;  // on the model's GPU, bytes
+};
+
 NmpClassifier::NmpClassifier(const std::string& model_path, ComputeDevice device,
                              std::size_t window_frames, bool use_velocity, LogSink& log)
-    : model_(std::make_unique<TorchModel>(model_path, device, log)) {
-  torch::jit::Module& module = model_->module();
+    : runtime_(std::make_unique<Runtime>(model_path, device, log)) {
+  torch::jit::Module& module = runtime_->model.module();
   info_.feature_schema_version =
       static_cast<int>(attribute<std::int64_t>(module, model_path, "feature_schema_version"));
   info_.window_frames = static_cast<int>(attribute<std::int64_t>(module, model_path, "window_frames"));
@@ -128,25 +149,31 @@ NmpClassifier::NmpClassifier(const std::string& model_path, ComputeDevice device
   }
   log.log(LogLevel::kInfo, "loaded NMP model " + model_path + " (L = " +
                                std::to_string(info_.iterations) + ") on " +
-                               model_->deviceDescription());
+                               deviceDescription());
 }
 
-std::vector<c10::IValue> NmpClassifier::inputsOnCpu(const TrackingGraph& graph) const {
+NmpClassifier::~NmpClassifier() = default;
+
+bool NmpClassifier::onCuda() const { return runtime_->model.onCuda(); }
+
+std::string NmpClassifier::deviceDescription() const { return runtime_->model.deviceDescription(); }
+
+std::vector<c10::IValue> NmpClassifier::Runtime::inputsOnCpu(const TrackingGraph& graph) const {
   std::vector<c10::IValue> inputs;
   for (const InputArray& array : inputArrays(graph)) {
-    inputs.emplace_back(view(const_cast<void*>(array.data), array, model_->device()));
+    inputs.emplace_back(view(const_cast<void*>(array.data), array, model.device()));
   }
   return inputs;
 }
 
-std::vector<c10::IValue> NmpClassifier::inputsOnCuda(const TrackingGraph& graph) {
+std::vector<c10::IValue> NmpClassifier::Runtime::inputsOnCuda(const TrackingGraph& graph) {
   const std::array<InputArray, 8> arrays = inputArrays(graph);
   std::size_t total = 0;
   for (const InputArray& array : arrays) total += aligned(array.bytes());
   if (!host_staging_.defined() || static_cast<std::size_t>(host_staging_.numel()) < total) {
     const auto capacity = static_cast<std::int64_t>(std::max<std::size_t>(2 * total, 1 << 16));
     host_staging_ = torch::empty({capacity}, torch::TensorOptions().dtype(torch::kUInt8).pinned_memory(true));
-    device_staging_ = torch::empty({capacity}, torch::TensorOptions().dtype(torch::kUInt8).device(model_->device()));
+    device_staging_ = torch::empty({capacity}, torch::TensorOptions().dtype(torch::kUInt8).device(model.device()));
   }
   auto* host = host_staging_.data_ptr<std::uint8_t>();
   std::size_t offset = 0;
@@ -162,15 +189,15 @@ std::vector<c10::IValue> NmpClassifier::inputsOnCuda(const TrackingGraph& graph)
   auto* device = device_staging_.data_ptr<std::uint8_t>();
   offset = 0;
   for (const InputArray& array : arrays) {
-    inputs.emplace_back(view(device + offset, array, model_->device()));
+    inputs.emplace_back(view(device + offset, array, model.device()));
     offset += aligned(array.bytes());
   }
   return inputs;
 }
 
 void NmpClassifier::classify(const TrackingGraph& graph, GraphScores& scores) {
-  std::vector<c10::IValue> inputs = model_->onCuda() ? inputsOnCuda(graph) : inputsOnCpu(graph);
-  const auto [detection, detection_edge, track_edge] = checkedOutputs(model_->forward(std::move(inputs)), graph);
+  const auto [detection, detection_edge, track_edge] =
+      checkedOutputs(runtime_->model.forward(runtime_->inputs(graph)), graph);
   // One copy back (one synchronisation) for all three score vectors.
   const torch::Tensor all = torch::cat({detection, detection_edge, track_edge}).to(torch::kCPU, torch::kFloat32);
   const float* values = all.data_ptr<float>();

@@ -96,10 +96,14 @@ class Section {
     }
   }
 
+  // Refuses keys nothing read (typos) and keys given twice (YAML parsers keep one of the two
+  // silently, and which one differs between them).
   void finish() const {
     if (!node_) return;
+    std::set<std::string> keys;
     for (const auto& entry : node_) {
       const std::string key = entry.first.as<std::string>();
+      if (!keys.insert(key).second) fail("key '" + key + "' is given twice");
       if (seen_.count(key) == 0) fail("unknown key '" + key + "'");
     }
   }
@@ -196,6 +200,7 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   updater.readInRange("node_threshold", tracker.updater.node_threshold, 0.0F, 1.0F);
   updater.readInRange("edge_threshold", tracker.updater.edge_threshold, 0.0F, 1.0F);
   updater.readInRange("birth_threshold", tracker.updater.birth_threshold, 0.0F, 1.0F);
+  updater.read("output_preliminary", tracker.updater.output_preliminary);
   updater.readInRange("max_time_since_update", tracker.updater.max_time_since_update, 1e-3, 60.0);
   updater.readInRange<std::size_t>("max_candidates_per_frame", tracker.updater.max_candidates_per_frame, 1, 8);
   updater.read("seed", tracker.updater.seed);

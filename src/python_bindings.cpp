@@ -101,6 +101,14 @@ PYBIND11_MODULE(ogr3mot_py, m) {
   m.attr("TRACK_FEATURE_DIM") = kTrackFeatureDim;
   m.attr("DETECTION_EDGE_FEATURE_DIM") = kDetectionEdgeFeatureDim;
   m.attr("TRACK_EDGE_FEATURE_DIM") = kTrackEdgeFeatureDim;
+  m.attr("DETECTION_CLASS_COLUMN") = kDetectionClassColumn;
+  m.attr("TRACK_CLASS_COLUMN") = kTrackClassColumn;
+  py::list classes;
+  for (const ObjectClass object_class : kAllObjectClasses) classes.append(std::string(className(object_class)));
+  m.attr("CLASSES") = classes;
+  py::list inputs;
+  for (const char* name : kModelInputNames) inputs.append(name);
+  m.attr("MODEL_INPUTS") = inputs;
 
   py::class_<AugmentationConfig>(m, "Augmentation")
       .def(py::init([](double drop_detection, double position_noise, double end_object,

@@ -14,12 +14,6 @@
 
 namespace ogr3mot {
 
-ComputeDevice computeDeviceFromName(const std::string& name) {
-  if (name == "cpu") return ComputeDevice::kCpu;
-  if (name == "cuda") return ComputeDevice::kCuda;
-  throw std::invalid_argument("unknown compute device '" + name + "' (expected 'cpu' or 'cuda')");
-}
-
 bool TorchModel::cudaAvailable() { return torch::cuda::is_available(); }
 
 namespace {

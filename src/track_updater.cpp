@@ -26,6 +26,8 @@ void TrackUpdater::reset() {
   bank_.clear();
   records_.clear();
   preliminary_.clear();
+  preliminary_ids_.clear();
+  preliminary_probability_.clear();
   assignments_.clear();
   // next_id_ goes on: ids are unique over the updater's life, so a consumer keyed by track id
   // never mixes an object from before a reset with one after it.
@@ -225,10 +227,14 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
     const std::int64_t previous_slot = newest_slot - 1;
     const std::int64_t previous_sequence = window.at(static_cast<std::size_t>(previous_slot)).sequence;
     std::vector<std::int64_t> preliminary_nodes;
-    for (const DetectionRef& ref : preliminary_) {
+    std::vector<std::uint32_t> reserved_id(graph.numDetections(), 0);
+    for (std::size_t p = 0; p < preliminary_.size(); ++p) {
+      const DetectionRef& ref = preliminary_[p];
       if (ref.frame_sequence != previous_sequence) continue;
       const std::int64_t node = starts[static_cast<std::size_t>(previous_slot)] + ref.index;
-      if (!used_[static_cast<std::size_t>(node)]) preliminary_nodes.push_back(node);
+      if (used_[static_cast<std::size_t>(node)]) continue;
+      preliminary_nodes.push_back(node);
+      if (!preliminary_ids_.empty()) reserved_id[static_cast<std::size_t>(node)] = preliminary_ids_[p];
     }
     // Stronger preliminaries choose first; each newest detection confirms at most one.
     std::stable_sort(preliminary_nodes.begin(), preliminary_nodes.end(),
@@ -258,31 +264,59 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
       used_[static_cast<std::size_t>(preliminary_nodes[r])] = true;
       const DetectionRef& earlier = graph.detection_refs[preliminary_nodes[r]];
       const DetectionRef& newest = graph.detection_refs[best];
+      const auto earlier_node = static_cast<std::size_t>(preliminary_nodes[r]);
       addTrack(window, newest, &earlier,
-               scores.detection[static_cast<std::size_t>(best)] +
-                   scores.detection[static_cast<std::size_t>(preliminary_nodes[r])],
-               previous_frame.timestamp, now);
+               scores.detection[static_cast<std::size_t>(best)] + scores.detection[earlier_node],
+               previous_frame.timestamp, now, reserved_id[earlier_node]);
     }
   }
 
   // Step one: free active detections of the newest frame become preliminary tracks, or (our
   // option, birth_threshold < 1) a track at once when their probability is above the threshold.
   preliminary_.clear();
+  preliminary_ids_.clear();
+  preliminary_probability_.clear();
   for (std::int64_t node = starts[newest_slot]; node < starts[newest_slot + 1]; ++node) {
     if (!is_free_active_newest(node)) continue;
     const auto n = static_cast<std::size_t>(node);
     if (scores.detection[n] > config_.birth_threshold) {
       used_[n] = true;
       addTrack(window, graph.detection_refs[n], nullptr, scores.detection[n], now, now);
-    } else {
-      preliminary_.push_back(graph.detection_refs[n]);
+      continue;
+    }
+    preliminary_.push_back(graph.detection_refs[n]);
+    if (config_.output_preliminary) {
+      preliminary_ids_.push_back(next_id_++);
+      preliminary_probability_.push_back(scores.detection[n]);
     }
   }
 }
 
+void TrackUpdater::appendPreliminary(const FrameWindow& window, std::vector<Track>& out) const {
+  for (std::size_t p = 0; p < preliminary_ids_.size(); ++p) {
+    const Detection& detection = window.detection(preliminary_[p].frame_sequence, preliminary_[p].index);
+    Track track;
+    track.id = preliminary_ids_[p];
+    track.box = detection.box;
+    if (detection.has_velocity) track.velocity.head<2>() = detection.velocity;
+    track.object_class = detection.object_class;
+    track.hits = 1;
+    track.tracking_score = trackScore(detection.score, preliminary_probability_[p]);
+    out.push_back(track);
+  }
+}
+
+double TrackUpdater::trackScore(double detection_mean, double classifier_mean) const {
+  if (config_.track_score == TrackScore::kClassifier) return classifier_mean;
+  if (config_.track_score == TrackScore::kGeometric) {
+    return std::sqrt(std::max(0.0, detection_mean) * classifier_mean);
+  }
+  return detection_mean;
+}
+
 void TrackUpdater::addTrack(const FrameWindow& window, const DetectionRef& newest_ref,
                             const DetectionRef* earlier_ref, float classifier_score_sum,
-                            double earlier_time, double now) {
+                            double earlier_time, double now, std::uint32_t id) {
   const Detection& newest = window.detection(newest_ref.frame_sequence, newest_ref.index);
   const Detection* earlier =
       earlier_ref ? &window.detection(earlier_ref->frame_sequence, earlier_ref->index) : nullptr;
@@ -294,7 +328,7 @@ void TrackUpdater::addTrack(const FrameWindow& window, const DetectionRef& newes
   }
   bank_.add(newest, velocity);
   TrackRecord record;
-  record.id = next_id_++;
+  record.id = id != 0 ? id : next_id_++;
   record.object_class = newest.object_class;
   record.birth_time = earlier_time;
   record.last_update_time = now;
@@ -354,13 +388,8 @@ Track TrackUpdater::snapshot(std::size_t index, double now) const {
   const double hits = std::max<double>(1.0, record.hits);
   const double detection_mean = record.detection_score_sum / hits;
   const double classifier_mean = record.classifier_score_sum / hits;
-  double mean_score = detection_mean;
-  if (config_.track_score == TrackScore::kClassifier) mean_score = classifier_mean;
-  if (config_.track_score == TrackScore::kGeometric) {
-    mean_score = std::sqrt(std::max(0.0, detection_mean) * classifier_mean);
-  }
-  track.tracking_score =
-      mean_score * std::max(0.0, 1.0 - track.time_since_update / config_.max_time_since_update);
+  track.tracking_score = trackScore(detection_mean, classifier_mean) *
+                         std::max(0.0, 1.0 - track.time_since_update / config_.max_time_since_update);
   track.position_covariance = state.covariance.block<3, 3>(kX, kX);
   track.velocity_covariance = state.covariance.block<3, 3>(kVx, kVx);
   return track;

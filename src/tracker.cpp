@@ -104,6 +104,7 @@ FrameOutcome Tracker::step(const Frame& frame) {
       output_.push_back(updater_.snapshot(i, frame.timestamp));
     }
   }
+  updater_.appendPreliminary(window_, output_);
   times_.update += secondsSince(update_start);
   ++times_.frames;
 

@@ -1,49 +1,73 @@
-# GoogleTest unit tests of the ROS-free core (no roscore needed) and rostests of the nodelets.
-find_package(rostest REQUIRED)
+# GoogleTest unit tests of the ROS-free core (catkin's run_tests, or ctest in a plain-CMake
+# build) and, with ROS, rostests of the nodelets.
 
-# TorchScript fixture scripted by Python at build time, loaded by the C++ test.
-set(SEGMENT_SUM_MODEL ${CMAKE_CURRENT_BINARY_DIR}/segment_sum.pt)
-set(SEGMENT_SUM_EXPECTED ${CMAKE_CURRENT_BINARY_DIR}/segment_sum_expected.json)
-add_custom_command(
-  OUTPUT ${SEGMENT_SUM_MODEL} ${SEGMENT_SUM_EXPECTED}
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_segment_sum_model.py
-          --model ${SEGMENT_SUM_MODEL} --expected ${SEGMENT_SUM_EXPECTED}
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_segment_sum_model.py
-  COMMENT "Scripting the TorchScript test fixture")
-# An NMP model that raises on graphs of more than 5 detections (the nodelet's fault test).
-set(THROWING_MODEL ${CMAKE_CURRENT_BINARY_DIR}/throwing_nmp.pt)
-add_custom_command(
-  OUTPUT ${THROWING_MODEL}
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_throwing_model.py
-          --model ${THROWING_MODEL}
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_throwing_model.py
-          ${PROJECT_SOURCE_DIR}/scripts/ogr3mot_tools/nmp.py
-  COMMENT "Scripting the throwing NMP model fixture")
-add_custom_target(ogr3mot_test_fixtures
-                  DEPENDS ${SEGMENT_SUM_MODEL} ${SEGMENT_SUM_EXPECTED} ${THROWING_MODEL})
+if(OGR3MOT_WITH_TORCH)
+  # TorchScript fixture scripted by Python at build time, loaded by the C++ test.
+  set(SEGMENT_SUM_MODEL ${CMAKE_CURRENT_BINARY_DIR}/segment_sum.pt)
+  set(SEGMENT_SUM_EXPECTED ${CMAKE_CURRENT_BINARY_DIR}/segment_sum_expected.json)
+  add_custom_command(
+    OUTPUT ${SEGMENT_SUM_MODEL} ${SEGMENT_SUM_EXPECTED}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_segment_sum_model.py
+            --model ${SEGMENT_SUM_MODEL} --expected ${SEGMENT_SUM_EXPECTED}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_segment_sum_model.py
+    COMMENT "Scripting the TorchScript test fixture")
+  # An NMP model that raises on graphs of more than 5 detections (the nodelet's fault test).
+  set(THROWING_MODEL ${CMAKE_CURRENT_BINARY_DIR}/throwing_nmp.pt)
+  add_custom_command(
+    OUTPUT ${THROWING_MODEL}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_throwing_model.py
+            --model ${THROWING_MODEL}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_throwing_model.py
+            ${PROJECT_SOURCE_DIR}/scripts/ogr3mot_tools/nmp.py
+    COMMENT "Scripting the throwing NMP model fixture")
+  add_custom_target(ogr3mot_test_fixtures
+                    DEPENDS ${SEGMENT_SUM_MODEL} ${SEGMENT_SUM_EXPECTED} ${THROWING_MODEL})
+endif()
+
+if(NOT OGR3MOT_WITH_ROS)
+  find_package(GTest REQUIRED)
+endif()
 
 function(ogr3mot_unit_test name)
-  catkin_add_gtest(${name} unit/${name}.cpp)
-  target_link_libraries(${name} ${ARGN} ${GTEST_MAIN_LIBRARIES})
+  if(OGR3MOT_WITH_ROS)
+    catkin_add_gtest(${name} unit/${name}.cpp)
+    target_link_libraries(${name} ${ARGN} ${GTEST_MAIN_LIBRARIES})
+  else()
+    add_executable(${name} unit/${name}.cpp)
+    target_link_libraries(${name} ${ARGN} GTest::gtest_main)
+    add_test(NAME ${name} COMMAND ${name})
+  endif()
   target_compile_definitions(${name} PRIVATE
     OGR3MOT_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
     OGR3MOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-ogr3mot_unit_test(test_object_class ogr3mot_core)
-ogr3mot_unit_test(test_box ogr3mot_core)
-ogr3mot_unit_test(test_detection_validator ogr3mot_core)
-ogr3mot_unit_test(test_pcl_kdtree ogr3mot_core)
-ogr3mot_unit_test(test_kalman_bank ogr3mot_core)
-ogr3mot_unit_test(test_graph_builder ogr3mot_core)
-ogr3mot_unit_test(test_assignment_search ogr3mot_core)
-ogr3mot_unit_test(test_tracker ogr3mot_core)
-ogr3mot_unit_test(test_tracker_memory ogr3mot_core)
-ogr3mot_unit_test(test_bev_renderer ogr3mot_bev)
-ogr3mot_unit_test(test_sequence_io ogr3mot_core)
-ogr3mot_unit_test(test_pipeline_config ogr3mot_core)
-ogr3mot_unit_test(test_torch_model ogr3mot_torch)
-add_dependencies(test_torch_model ogr3mot_test_fixtures)
+if(OGR3MOT_WITH_CORE)
+  ogr3mot_unit_test(test_object_class ogr3mot_core)
+  ogr3mot_unit_test(test_box ogr3mot_core)
+  ogr3mot_unit_test(test_detection_validator ogr3mot_core)
+  ogr3mot_unit_test(test_pcl_kdtree ogr3mot_core ${PCL_LIBRARIES})
+  target_include_directories(test_pcl_kdtree PRIVATE ${PCL_INCLUDE_DIRS})
+  ogr3mot_unit_test(test_kalman_bank ogr3mot_core)
+  ogr3mot_unit_test(test_graph_builder ogr3mot_core)
+  ogr3mot_unit_test(test_assignment_search ogr3mot_core)
+  ogr3mot_unit_test(test_tracker ogr3mot_core)
+  ogr3mot_unit_test(test_tracker_memory ogr3mot_core)
+  ogr3mot_unit_test(test_sequence_io ogr3mot_core nlohmann_json::nlohmann_json)
+  ogr3mot_unit_test(test_pipeline_config ogr3mot_core)
+endif()
+if(OGR3MOT_WITH_BEV)
+  ogr3mot_unit_test(test_bev_renderer ogr3mot_bev)
+endif()
+if(OGR3MOT_WITH_TORCH)
+  ogr3mot_unit_test(test_torch_model ogr3mot_torch ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
+  add_dependencies(test_torch_model ogr3mot_test_fixtures)
+endif()
+
+if(NOT OGR3MOT_WITH_ROS)
+  return()
+endif()
+find_package(rostest REQUIRED)
 
 add_rostest_gtest(test_detection_filter_ros ros/detection_filter.test ros/test_detection_filter.cpp)
 target_link_libraries(test_detection_filter_ros ${catkin_LIBRARIES})

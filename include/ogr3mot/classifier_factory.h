@@ -8,7 +8,7 @@
 namespace ogr3mot {
 
 // The model-free classifiers a pipeline config can name: "heuristic" or "oracle". Throws
-// ConfigError for any other name; makePipelineClassifier() (ogr3mot_torch) adds "nmp".
+// ConfigError for any other name; makePipelineClassifier() (ogr3mot_pipeline) adds "nmp".
 std::unique_ptr<Classifier> makeClassifier(const PipelineConfig& config);
 
 }  // namespace ogr3mot

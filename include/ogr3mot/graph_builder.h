@@ -2,10 +2,9 @@
 
 #include <array>
 #include <cstdint>
-#include <deque>
+#include <memory>
 #include <vector>
 
-#include "ogr3mot/frame_index.h"
 #include "ogr3mot/frame_window.h"
 #include "ogr3mot/object_class.h"
 #include "ogr3mot/track_record.h"
@@ -48,60 +47,23 @@ struct GraphBuilderConfig {
 class GraphBuilder {
  public:
   explicit GraphBuilder(GraphBuilderConfig config);
+  ~GraphBuilder();
+  GraphBuilder(GraphBuilder&&) noexcept;
+  GraphBuilder& operator=(GraphBuilder&&) noexcept;
 
   void build(const FrameWindow& window, const std::vector<TrackRecord>& tracks,
              TrackingGraph& graph);
 
-  const GraphBuilderConfig& config() const { return config_; }
+  const GraphBuilderConfig& config() const;
   // Edges cut by max_edges_per_node since construction.
-  std::uint64_t droppedEdges() const { return dropped_edges_; }
+  std::uint64_t droppedEdges() const;
 
   // Gate of a detection edge between detections of `object_class` dt seconds apart.
   double detectionEdgeGate(ObjectClass object_class, double dt) const;
 
  private:
-  using Neighbours = std::vector<pcl::Indices>;  // per query point, indices into a tree's cloud
-  // The track nodes of one class in one frame slot, queried together against each detection
-  // class they may join.
-  struct TrackNodeGroup {
-    pcl::PointCloud<pcl::PointXYZ> points;
-    std::array<Neighbours, kNumObjectClasses> neighbours;  // by detection class
-  };
-  TrackNodeGroup& groupOf(std::size_t class_index, std::size_t slot) {
-    return track_groups_[slot * kNumObjectClasses + class_index];
-  }
-
-  void indexWindow(const FrameWindow& window);
-  FrameIndex& indexOf(const WindowFrame& frame, const FrameWindow& window);
-  const FrameIndex::EdgesFrom& edgesBetween(const FrameWindow& window, std::size_t earlier,
-                                            std::size_t later);
-  void searchDetectionEdges(const WindowFrame& earlier, const FrameIndex& earlier_index,
-                            const WindowFrame& later, FrameIndex& later_index);
-  void addDetectionNodes(const FrameWindow& window, TrackingGraph& graph);
-  void addTrackNodes(const FrameWindow& window, const std::vector<TrackRecord>& tracks,
-                     TrackingGraph& graph);
-  void addDetectionEdges(const FrameWindow& window, TrackingGraph& graph);
-  bool joinsTrackEdge(ObjectClass track_class, std::size_t detection_class) const;
-  void searchTrackEdges(std::size_t num_slots);
-  void addTrackEdges(TrackingGraph& graph);
-  // Cuts each point's neighbours beyond max_edges_per_node to the nearest ones.
-  void keepNearest(Neighbours& neighbours, const std::vector<std::vector<float>>& squared_distances);
-
-  GraphBuilderConfig config_;
-  // One per frame of the window and spare ones to reuse; a deque so references stay valid.
-  std::deque<FrameIndex> frame_indices_;
-  std::vector<FrameIndex*> slot_index_;         // the index of each window slot
-  std::vector<std::int64_t> slot_first_node_;  // the first detection node of each slot
-  std::vector<const Detection*> node_detection_;
-  Eigen::Vector3d center_ = Eigen::Vector3d::Zero();
-  std::vector<Box3D> track_node_box_;
-  std::vector<ObjectClass> track_node_class_;
-  std::vector<std::size_t> track_node_row_;    // the node's point in its TrackNodeGroup
-  std::vector<TrackNodeGroup> track_groups_;   // [slot][class], flattened
-  Neighbours neighbours_;
-  std::vector<std::vector<float>> squared_distances_;
-  std::vector<std::size_t> nearest_;  // scratch of keepNearest
-  std::uint64_t dropped_edges_ = 0;
+  class Impl;  // the frame indices, KD-trees and buffers (PCL), defined in graph_builder.cpp
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace ogr3mot

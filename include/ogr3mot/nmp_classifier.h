@@ -6,8 +6,9 @@
 #include <string>
 
 #include "ogr3mot/classifier.h"
+#include "ogr3mot/compute_device.h"
 #include "ogr3mot/log_sink.h"
-#include "ogr3mot/torch_model.h"
+#include "ogr3mot/model_errors.h"
 
 namespace ogr3mot {
 
@@ -25,26 +26,25 @@ struct NmpModelInfo {
 // of the three score vectors back; the staging buffers only grow, so a steady stream allocates
 // nothing. Loading refuses a model whose feature schema, window length, velocity setting or class
 // list differ from this build and config, with a message that says which. Needs no PCL: builds
-// on a machine with only libtorch (test/device).
+// on a machine with only libtorch (test/device); this header needs no libtorch either.
 class NmpClassifier : public Classifier {
  public:
   NmpClassifier(const std::string& model_path, ComputeDevice device, std::size_t window_frames,
                 bool use_velocity, LogSink& log);
+  ~NmpClassifier() override;
 
   using Classifier::classify;
   void classify(const TrackingGraph& graph, GraphScores& scores) override;
 
   const NmpModelInfo& info() const { return info_; }
-  const TorchModel& model() const { return *model_; }
+  bool onCuda() const;
+  // "cpu" or "cuda:0 (<GPU name>)", for logs and diagnostics.
+  std::string deviceDescription() const;
 
  private:
-  std::vector<c10::IValue> inputsOnCpu(const TrackingGraph& graph) const;
-  std::vector<c10::IValue> inputsOnCuda(const TrackingGraph& graph);
-
-  std::unique_ptr<TorchModel> model_;
+  class Runtime;  // the TorchScript module and its staging buffers (libtorch)
+  std::unique_ptr<Runtime> runtime_;
   NmpModelInfo info_;
-  torch::Tensor host_staging_;    // pinned, bytes
-  torch::Tensor device_staging_;  // on the model's GPU, bytes
 };
 
 }  // namespace ogr3mot

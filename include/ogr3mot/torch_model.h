@@ -2,30 +2,14 @@
 
 #include <torch/script.h>
 
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "ogr3mot/compute_device.h"
 #include "ogr3mot/log_sink.h"
+#include "ogr3mot/model_errors.h"
 
 namespace ogr3mot {
-
-enum class ComputeDevice { kCpu, kCuda };
-
-// Parses "cpu" / "cuda"; throws std::invalid_argument naming the accepted values otherwise.
-ComputeDevice computeDeviceFromName(const std::string& name);
-
-// A model file that is missing, unreadable, not TorchScript or not an NMP model of this tracker.
-class ModelLoadError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// A model whose forward returned something other than the three score vectors of the graph.
-class ModelOutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Owns one TorchScript module in eval mode on one device. Asking for CUDA where no GPU (or no CUDA
 // libtorch) exists falls back to the CPU with a warning, so a vehicle without a GPU keeps tracking.

@@ -42,6 +42,10 @@ struct TrackUpdaterConfig {
   // Our option (not in the paper): a free active newest detection whose probability is above
   // this starts a track at once instead of a preliminary one; 1 = never (the two-step rule).
   float birth_threshold = 1.0F;
+  // Our option (not in the paper): also report each preliminary detection (the first frame of a
+  // would-be track) under the id its track takes if the next step confirms it; an unconfirmed
+  // one's id is never used again.
+  bool output_preliminary = false;
   KalmanConfig kalman;
 };
 
@@ -80,6 +84,9 @@ class TrackUpdater {
   // matched detections, scaled down linearly with the time since its last update (1 when updated
   // in the newest frame).
   Track snapshot(std::size_t index, double now) const;
+  // With output_preliminary, one track per preliminary detection of the newest frame (its box,
+  // the detector's velocity if any, config's track_score of its one detection); else none.
+  void appendPreliminary(const FrameWindow& window, std::vector<Track>& out) const;
 
  private:
   // An active track edge as (track, probability, detection node).
@@ -101,13 +108,18 @@ class TrackUpdater {
   void recordPosteriors(const FrameWindow& window);
   // A new track from its newest detection and, after the two-step initialisation, the earlier
   // one (nullptr: a single-detection birth).
+  // `id` 0 takes the next free id.
   void addTrack(const FrameWindow& window, const DetectionRef& newest, const DetectionRef* earlier,
-                float classifier_score_sum, double earlier_time, double now);
+                float classifier_score_sum, double earlier_time, double now, std::uint32_t id = 0);
+  double trackScore(double detection_mean, double classifier_mean) const;
 
   TrackUpdaterConfig config_;
   KalmanBank bank_;
   std::vector<TrackRecord> records_;  // records_[i] belongs to bank_ slot i
   std::vector<DetectionRef> preliminary_;
+  // With output_preliminary, beside each preliminary: its reserved id and node probability.
+  std::vector<std::uint32_t> preliminary_ids_;
+  std::vector<float> preliminary_probability_;
   std::uint32_t next_id_ = 1;
   std::mt19937 rng_;
 

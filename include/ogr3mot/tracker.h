@@ -58,7 +58,7 @@ struct TrackerCounters {
   RejectionCounter detections;  // detections dropped by the validator, by reason
 };
 
-// One online tracking step per frame (ARCHITECTURE.md): predict, window, graph, classify, update.
+// One online tracking step per frame (docs/architecture.md): predict, window, graph, classify, update.
 class Tracker {
  public:
   Tracker(TrackerConfig config, std::unique_ptr<Classifier> classifier, LogSink& log);

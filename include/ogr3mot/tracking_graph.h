@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -32,6 +33,17 @@ inline constexpr int kTrackFeatureDim = 15;
 inline constexpr int kDetectionEdgeFeatureDim = 11;
 // Track edge features (Sec. 3.1 "Track edges"): |p_k - p_i|, |s_k - s_i|, |wrap(yaw_k - yaw_i)|.
 inline constexpr int kTrackEdgeFeatureDim = 3;
+// First column of the one-hot class in detection and track node features.
+inline constexpr int kDetectionClassColumn = 10;
+inline constexpr int kTrackClassColumn = 8;
+
+// The NMP model's eight inputs (TrackingGraph members), in the order of its forward's arguments.
+// The bindings export them; scripts/ogr3mot_tools/nmp.py's MODEL_INPUTS must equal them
+// (test/python/test_contract.py).
+inline constexpr std::array<const char*, 8> kModelInputNames = {
+    "detection_features",    "track_features",        "detection_edge_features",
+    "track_edge_features",   "detection_edge_source", "detection_edge_target",
+    "track_edge_track_node", "track_edge_detection"};
 
 // Where a detection node comes from: the frame's sequence number in the tracker's stream and the
 // detection's index in that frame.

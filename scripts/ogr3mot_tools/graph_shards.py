@@ -10,10 +10,11 @@ from typing import Dict, List
 
 import numpy as np
 
+from .nmp import MODEL_INPUTS
+
 Graph = Dict[str, np.ndarray]
 
-FEATURE_FIELDS = ("detection_features", "track_features", "detection_edge_features", "track_edge_features")
-INDEX_FIELDS = ("detection_edge_source", "detection_edge_target", "track_edge_track_node", "track_edge_detection")
+FEATURE_FIELDS, INDEX_FIELDS = MODEL_INPUTS[:4], MODEL_INPUTS[4:]
 LABEL_FIELDS = ("label_detection", "label_detection_edge", "label_track_edge")
 FIELDS = FEATURE_FIELDS + INDEX_FIELDS + LABEL_FIELDS
 

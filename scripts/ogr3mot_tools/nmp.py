@@ -11,11 +11,21 @@ from typing import List, Optional, Tuple
 import torch
 from torch import Tensor, nn
 
+from .sequence import TRACKING_CLASSES
+
+# The C++ side of these (include/ogr3mot/tracking_graph.h) is exported by the bindings;
+# test/python/test_contract.py checks that both agree.
 FEATURE_SCHEMA_VERSION = 1
 DETECTION_DIM, TRACK_DIM, DETECTION_EDGE_DIM, TRACK_EDGE_DIM = 19, 15, 11, 3
+CLASSES = list(TRACKING_CLASSES)
+DETECTION_CLASS_COLUMN = 10  # first column of the one-hot class in detection features
+DETECTION_CLASS_COLUMNS = slice(DETECTION_CLASS_COLUMN, DETECTION_CLASS_COLUMN + len(CLASSES))
+# The model's eight inputs (graph fields) in the order of forward's arguments: four feature
+# arrays (rows of the widths below), then four int64 index vectors.
+MODEL_INPUTS = ("detection_features", "track_features", "detection_edge_features", "track_edge_features",
+                "detection_edge_source", "detection_edge_target", "track_edge_track_node", "track_edge_detection")
+FEATURE_WIDTHS = dict(zip(MODEL_INPUTS[:4], (DETECTION_DIM, TRACK_DIM, DETECTION_EDGE_DIM, TRACK_EDGE_DIM)))
 EMBEDDING = 128
-DETECTION_CLASS_COLUMNS = slice(10, 17)  # the one-hot class in detection features (tracking_graph.h)
-CLASSES = ["bicycle", "bus", "car", "motorcycle", "pedestrian", "trailer", "truck"]
 
 
 def mlp(sizes: List[int], last_relu: bool = True) -> nn.Sequential:
@@ -181,14 +191,7 @@ def focal_loss(logits: Tensor, labels: Tensor, gamma: float = 1.0, weights: Opti
 
 
 def graph_tensors(graph: dict) -> List[Tensor]:
-    """The model's eight inputs from a graph dict of the bindings (numpy arrays)."""
-    def f(name: str, dim: int) -> Tensor:
-        return torch.as_tensor(graph[name], dtype=torch.float32).reshape(-1, dim)
-
-    def i(name: str) -> Tensor:
-        return torch.as_tensor(graph[name], dtype=torch.int64).reshape(-1)
-
-    return [f("detection_features", DETECTION_DIM), f("track_features", TRACK_DIM),
-            f("detection_edge_features", DETECTION_EDGE_DIM), f("track_edge_features", TRACK_EDGE_DIM),
-            i("detection_edge_source"), i("detection_edge_target"), i("track_edge_track_node"),
-            i("track_edge_detection")]
+    """The model's eight inputs (MODEL_INPUTS order) from a graph dict of the bindings (numpy arrays)."""
+    return [torch.as_tensor(graph[name], dtype=torch.float32).reshape(-1, FEATURE_WIDTHS[name])
+            if name in FEATURE_WIDTHS else torch.as_tensor(graph[name], dtype=torch.int64).reshape(-1)
+            for name in MODEL_INPUTS]

@@ -14,7 +14,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from .nmp import (CLASSES, DETECTION_CLASS_COLUMNS, DETECTION_DIM, DETECTION_EDGE_DIM, TRACK_DIM,
+from .nmp import (CLASSES, DETECTION_CLASS_COLUMNS, DETECTION_DIM, DETECTION_EDGE_DIM, MODEL_INPUTS, TRACK_DIM,
                   TRACK_EDGE_DIM, NmpNetwork, focal_loss, graph_tensors)
 
 Graph = Dict[str, np.ndarray]
@@ -48,20 +48,21 @@ class TrainingConfig:
     head_metrics: List[Dict[str, Dict[str, float]]] = field(default_factory=list)
 
 
+# The node set each index input points into: its values shift when graphs are merged.
+INDEX_NODE_SET = {"detection_edge_source": "detection", "detection_edge_target": "detection",
+                  "track_edge_track_node": "track", "track_edge_detection": "detection"}
+
+
 def collate(graphs: Sequence[Graph]) -> tuple:
     """One disjoint graph from many: node indices of each graph shifted past the previous ones."""
     parts = [graph_tensors(g) for g in graphs]
-    detection_offset = track_offset = 0
-    inputs: List[List[torch.Tensor]] = [[] for _ in range(8)]
+    offsets = {"detection": 0, "track": 0}
+    inputs: List[List[torch.Tensor]] = [[] for _ in MODEL_INPUTS]
     for p in parts:
-        for k in range(4):
-            inputs[k].append(p[k])
-        inputs[4].append(p[4] + detection_offset)
-        inputs[5].append(p[5] + detection_offset)
-        inputs[6].append(p[6] + track_offset)
-        inputs[7].append(p[7] + detection_offset)
-        detection_offset += p[0].size(0)
-        track_offset += p[1].size(0)
+        for k, name in enumerate(MODEL_INPUTS):
+            inputs[k].append(p[k] + offsets[INDEX_NODE_SET[name]] if name in INDEX_NODE_SET else p[k])
+        offsets["detection"] += p[0].size(0)
+        offsets["track"] += p[1].size(0)
     merged = [torch.cat(x, 0) for x in inputs]
     labels = [torch.cat([torch.as_tensor(g[name], dtype=torch.float32) for g in graphs])
               for name in ("label_detection", "label_detection_edge", "label_track_edge")]

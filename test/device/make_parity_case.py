@@ -10,10 +10,8 @@ from pathlib import Path
 import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
-from ogr3mot_tools.graph_shards import INDEX_FIELDS, load_shard  # noqa: E402
-from ogr3mot_tools.nmp import graph_tensors  # noqa: E402
-
-INPUTS = ("detection_features", "track_features", "detection_edge_features", "track_edge_features") + INDEX_FIELDS
+from ogr3mot_tools.graph_shards import load_shard  # noqa: E402
+from ogr3mot_tools.nmp import MODEL_INPUTS, graph_tensors  # noqa: E402
 
 
 def scores(model: torch.jit.ScriptModule, inputs: list, device: str) -> list:
@@ -32,14 +30,14 @@ def main() -> int:
     torch._C._jit_set_texpr_fuser_enabled(False)  # as the C++ TorchModel does
     model = torch.jit.load(str(args.model)).eval()
     graphs = [g for g in load_shard(args.shard) if len(g["detection_features"]) > 0][:args.graphs]
-    case = {name: [] for name in INPUTS}
+    case = {name: [] for name in MODEL_INPUTS}
     devices = args.devices.split(",")
     for device in devices:
         for head in ("detection", "detection_edge", "track_edge"):
             case[f"{device}/{head}"] = []
     for g in graphs:
         inputs = graph_tensors(g)
-        for name, tensor in zip(INPUTS, inputs):
+        for name, tensor in zip(MODEL_INPUTS, inputs):
             case[name].append(tensor.contiguous())
         for device in devices:
             for head, s in zip(("detection", "detection_edge", "track_edge"), scores(model, inputs, device)):

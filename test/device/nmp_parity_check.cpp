@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
   bool ok = true;
   for (const auto device : {ogr3mot::ComputeDevice::kCpu, ogr3mot::ComputeDevice::kCuda}) {
     ogr3mot::NmpClassifier classifier(argv[1], device, window, velocity, log);
-    const bool cuda = classifier.model().onCuda();
+    const bool cuda = classifier.onCuda();
     for (const std::string reference : {"cpu", "cuda"}) {
       if (!dict.contains(reference + "/detection")) continue;
       double worst = 0.0;
@@ -97,12 +97,12 @@ int main(int argc, char** argv) {
           worst = std::max(worst, maxDifference(got, expected[g]));
         }
       }
-      std::cout << "C++ NmpClassifier on " << classifier.model().deviceDescription() << " vs Python on "
+      std::cout << "C++ NmpClassifier on " << classifier.deviceDescription() << " vs Python on "
                 << reference << ": max |diff| = " << worst << " over " << graphs.size() << " graphs\n";
       if (reference == (cuda ? std::string("cuda") : std::string("cpu"))) ok = ok && worst <= 1e-5;
     }
     medianMs(classifier, graphs);  // warm-up pass
-    std::cout << "C++ NmpClassifier on " << classifier.model().deviceDescription()
+    std::cout << "C++ NmpClassifier on " << classifier.deviceDescription()
               << ": median " << medianMs(classifier, graphs) << " ms per graph (copy in, forward, scores back)\n";
     if (device == ogr3mot::ComputeDevice::kCuda) ok = ok && cuda;
   }

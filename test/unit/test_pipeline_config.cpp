@@ -75,6 +75,12 @@ TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
   const std::string typo = write("typo.yaml", "updater:\n  max_time_since_updat: 2.0\n");
   EXPECT_NE(errorOf(typo).find("typo.yaml: top level.updater: unknown key 'max_time_since_updat'"),
             std::string::npos);
+  const std::string twice = write("twice.yaml", "updater:\n  node_threshold: 0.4\n  node_threshold: 0.6\n");
+  EXPECT_NE(errorOf(twice).find("twice.yaml: top level.updater: key 'node_threshold' is given twice"),
+            std::string::npos);
+  const std::string twice_class =
+      write("twice_class.yaml", "classes:\n  car: {max_speed: 3, max_speed: 4}\n");
+  EXPECT_NE(errorOf(twice_class).find("key 'max_speed' is given twice"), std::string::npos);
   const std::string bad_class = write("class.yaml", "classes:\n  van: {max_speed: 3}\n");
   EXPECT_NE(errorOf(bad_class).find("unknown class 'van'"), std::string::npos);
   const std::string bad_type = write("type.yaml", "window_frames: three\n");

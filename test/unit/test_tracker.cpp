@@ -1,9 +1,10 @@
 // The online loop: initialisation over two steps, greedy order by age, termination, Kalman
-// update, the time rules and bad input (Sec. 3.2, ARCHITECTURE.md "Time and frames").
+// update, the time rules and bad input (Sec. 3.2; docs/reliability.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include "ogr3mot/oracle_classifier.h"
 #include "ogr3mot/tracker.h"
@@ -64,6 +65,45 @@ TEST(Tracker, InitialisationTakesTwoStepsAndEstimatesVelocityFromThePositions) {
   EXPECT_DOUBLE_EQ(track.velocity.y(), 1.0);
   EXPECT_NEAR(track.tracking_score, 0.8, 1e-12);
   EXPECT_TRUE(tracker.updater().preliminary().empty());
+}
+
+TEST(Tracker, PreliminaryDetectionsAreReportedUnderTheIdTheirTrackTakes) {
+  SilentSink sink;
+  TrackerConfig config = config2Hz();
+  config.updater.output_preliminary = true;
+  Tracker tracker(config, std::make_unique<OracleClassifier>(), sink);
+  // Object 1 and a false detection (no ground truth: the oracle makes it inactive).
+  tracker.step(makeFrame(0.0, {car(0.0, 0.0, 1, 0.7), car(20.0, 0.0, -1)}));
+  ASSERT_EQ(tracker.tracks().size(), 1u);  // the preliminary detection of object 1 only
+  const Track first = tracker.tracks()[0];
+  EXPECT_EQ(first.hits, 1u);
+  EXPECT_DOUBLE_EQ(first.box.center.x(), 0.0);
+  EXPECT_NEAR(first.tracking_score, 0.7, 1e-12);
+
+  tracker.step(makeFrame(0.5, {car(1.0, 0.5, 1)}));
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_EQ(tracker.tracks()[0].id, first.id);  // confirmed under the same id
+  EXPECT_EQ(tracker.tracks()[0].hits, 2u);
+
+  // A preliminary that is never confirmed burns its id: the next object gets a new one.
+  tracker.step(makeFrame(1.0, {car(1.5, 0.75, 1), car(40.0, 0.0, 2)}));
+  tracker.step(makeFrame(1.5, {car(2.0, 1.0, 1)}));
+  tracker.step(makeFrame(2.0, {car(2.5, 1.25, 1), car(60.0, 0.0, 3)}));
+  std::set<std::uint32_t> ids;
+  for (const Track& track : tracker.tracks()) ids.insert(track.id);
+  EXPECT_EQ(ids.size(), tracker.tracks().size());
+  EXPECT_EQ(tracker.tracks().size(), 2u);  // object 1's track and object 3's preliminary
+  EXPECT_EQ(*ids.rbegin(), first.id + 2);  // object 2's id (first.id + 1) is not reused
+}
+
+TEST(Tracker, PreliminaryDetectionsAreNotReportedByDefault) {
+  SilentSink sink;
+  Tracker tracker(config2Hz(), std::make_unique<OracleClassifier>(), sink);
+  tracker.step(makeFrame(0.0, {car(0.0, 0.0, 1)}));
+  EXPECT_TRUE(tracker.tracks().empty());
+  tracker.step(makeFrame(0.5, {car(1.0, 0.5, 1)}));
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_EQ(tracker.tracks()[0].id, 1u);
 }
 
 // Node probability 0.6 for every detection, every edge active.
