@@ -14,6 +14,7 @@ endif()
 # dependency is found; a summary line says what was built and why (docs/architecture.md).
 option(OGR3MOT_WITH_ROS "the ROS 1 layer (messages, nodelets, rostests) through catkin" ON)
 option(OGR3MOT_DEVICE_CHECKS "the GPU machine's checks of the torch classifier (test/device)" OFF)
+option(OGR3MOT_FUZZ "the libFuzzer harnesses (clang; test/fuzz, scripts/fuzz.sh)" OFF)
 set(OGR3MOT_COMPONENTS "")
 # OGR3MOT_WITH_<name>: ON when every variable named after `what` is true (its dependencies
 # found), unless the cache option turns it off.
@@ -45,13 +46,14 @@ find_package(yaml-cpp QUIET)
 find_package(Threads REQUIRED)
 # Debian's libtorch-dev by default; any other libtorch through -DTorch_DIR=<prefix>/share/cmake/Torch.
 find_package(Torch QUIET)
+find_package(OpenSSL QUIET COMPONENTS Crypto)  # the model weights digest (SHA-256)
 find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs videoio)
 find_package(Python3 QUIET COMPONENTS Interpreter Development)
 find_package(pybind11 CONFIG QUIET)
 
 ogr3mot_component(CORE "the tracker core and the offline CLI (Eigen, PCL, yaml-cpp, nlohmann_json)"
                   Eigen3_FOUND PCL_FOUND nlohmann_json_FOUND yaml-cpp_FOUND)
-ogr3mot_component(TORCH "the NMP classifier (libtorch)" Torch_FOUND)
+ogr3mot_component(TORCH "the NMP classifier (libtorch, OpenSSL's libcrypto)" Torch_FOUND OPENSSL_FOUND)
 ogr3mot_component(BEV "bird's-eye views (OpenCV)" OGR3MOT_WITH_CORE OpenCV_FOUND)
 ogr3mot_component(PYTHON "the Python bindings used by training (pybind11)"
                   OGR3MOT_WITH_CORE OGR3MOT_WITH_TORCH pybind11_FOUND)
@@ -145,7 +147,7 @@ if(OGR3MOT_WITH_TORCH)
   add_library(ogr3mot_torch
     src/nmp_classifier.cpp
     src/torch_model.cpp)
-  target_link_libraries(ogr3mot_torch PUBLIC ogr3mot_base PRIVATE ${TORCH_LIBRARIES})
+  target_link_libraries(ogr3mot_torch PUBLIC ogr3mot_base PRIVATE ${TORCH_LIBRARIES} OpenSSL::Crypto)
   target_compile_options(ogr3mot_torch PRIVATE -Wall -Wextra)
   if(OGR3MOT_WITH_CUDA)
     target_compile_definitions(ogr3mot_torch PRIVATE OGR3MOT_WITH_CUDA)
@@ -174,6 +176,9 @@ if(OGR3MOT_WITH_CORE)
   target_compile_options(ogr3mot_track PRIVATE -Wall -Wextra)
   target_include_directories(ogr3mot_track PRIVATE src)
   list(APPEND ogr3mot_installed ogr3mot_pipeline ogr3mot_track)
+  if(OGR3MOT_FUZZ)
+    add_subdirectory(test/fuzz)
+  endif()
 endif()
 
 # ---- Python bindings (training uses the deployment graph builder) ----------------------------

@@ -44,7 +44,8 @@ apt_packages=(
   libvisualization-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-srvs-dev
   libtorch-dev python3-torch pybind11-dev python3-pybind11
   libopenblas0-pthread  # else Debian's torch multiplies with the reference BLAS (measured 3x slower)
-  nlohmann-json3-dev libyaml-cpp-dev
+  nlohmann-json3-dev libyaml-cpp-dev libssl-dev
+  clang-14 libclang-rt-14-dev  # libFuzzer harnesses (scripts/fuzz.sh)
   xvfb xauth imagemagick
 )
 [ "$with_rviz" -eq 1 ] && apt_packages+=(rviz)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds ogr3mot in a catkin workspace outside the source tree and runs ALL tests: GoogleTest unit
 # tests, rostests (through catkin's run_tests), pytest, the core's tests in a plain-CMake build
-# without ROS, and the sanitizer step. Ends with one summary line:
+# without ROS, the sanitizer step and a fuzzing smoke run. Ends with one summary line:
 #   ogr3mot tests: N passed, M failed
 # and exits non-zero if anything failed or did not run.
 # Usage: scripts/test.sh            (set-up is scripts/setup.sh; README runs both)
@@ -51,6 +51,11 @@ sanitize_start=$(date +%s)
 "${repo_root}/scripts/sanitize.sh" "${results_dir}/ogr3mot" || log "sanitizer step failed"
 log "sanitizer step took $(($(date +%s) - sanitize_start)) s"
 
+log "fuzzing the sequence reader, config loader and tracker step, 60 s each (scripts/fuzz.sh)"
+fuzz_start=$(date +%s)
+"${repo_root}/scripts/fuzz.sh" "${results_dir}/ogr3mot" 60 || log "fuzz step failed"
+log "fuzz step took $(($(date +%s) - fuzz_start)) s"
+
 # Every GoogleTest source must have produced a result file (a crashed or unbuilt test counts).
 expected=(--expect pytest --expect rostest-test_ros_detection_filter --expect rosunit-detection_filter_ros
   --expect rostest-test_ros_launch_config --expect rosunit-launch_config)
@@ -62,4 +67,5 @@ for source in "${repo_root}"/test/unit/test_*.cpp; do
   [ "$(basename "$source" .cpp)" = test_torch_model ] || expected+=(--expect "sanitize-$(basename "$source" .cpp)")
 done
 expected+=(--expect sanitize-cli --expect plain-ctest)
+for harness in sequence_reader config_loader tracker_step; do expected+=(--expect "fuzz-${harness}"); done
 "${venv_dir}/bin/python" "${repo_root}/scripts/summarize_test_results.py" "$results_dir" "${expected[@]}"

@@ -1,7 +1,11 @@
 #include "ogr3mot/nmp_classifier.h"
 
+#include <openssl/evp.h>
+
 #include <algorithm>
 #include <cstring>
+#include <iomanip>
+#include <map>
 #include <sstream>
 
 #include "ogr3mot/object_class.h"
@@ -45,7 +49,7 @@ constexpr std::size_t kAlignment = 256;  // keeps every device view aligned for 
 std::size_t aligned(std::size_t bytes) { return (bytes + kAlignment - 1) / kAlignment * kAlignment; }
 
 template <typename T>
-T attribute(torch::jit::Module& module, const std::string& path, const char* name) {
+T attribute(const torch::jit::Module& module, const std::string& path, const char* name) {
   if (!module.hasattr(name)) {
     throw ModelLoadError("model '" + path + "' has no '" + name +
                          "' attribute: not a model exported by scripts/train.py");
@@ -81,6 +85,45 @@ std::array<torch::Tensor, 3> checkedOutputs(const c10::IValue& output, const Tra
     }
   }
   return tensors;
+}
+
+// SHA-256 over the state dict in name order (parameters and buffers): each entry's name, a zero
+// byte, its float32 values; scripts/ogr3mot_tools/nmp.py weights_digest() writes the same.
+std::string weightsDigest(const torch::jit::Module& module) {
+  std::map<std::string, torch::Tensor> entries;
+  for (const auto& parameter : module.named_parameters(/*recurse=*/true)) entries[parameter.name] = parameter.value;
+  for (const auto& buffer : module.named_buffers(/*recurse=*/true)) entries[buffer.name] = buffer.value;
+  const std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> context(EVP_MD_CTX_new(), EVP_MD_CTX_free);
+  EVP_DigestInit_ex(context.get(), EVP_sha256(), nullptr);
+  for (const auto& [name, tensor] : entries) {
+    EVP_DigestUpdate(context.get(), name.c_str(), name.size() + 1);  // with its terminating zero
+    const torch::Tensor values = tensor.to(torch::kCPU, torch::kFloat32).contiguous();
+    EVP_DigestUpdate(context.get(), values.data_ptr(), values.numel() * sizeof(float));
+  }
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  EVP_DigestFinal_ex(context.get(), digest, &length);
+  std::ostringstream hex;
+  for (unsigned int k = 0; k < length; ++k) hex << std::hex << std::setw(2) << std::setfill('0') << int{digest[k]};
+  return hex.str();
+}
+
+// A model exported with a weights digest must still have those weights (a file damaged in
+// copying or edited by hand is refused); one exported before digests loads with a warning.
+void checkWeights(const torch::jit::Module& module, const std::string& path, LogSink& log) {
+  const std::string recorded =
+      module.hasattr("weights_sha256") ? attribute<std::string>(module, path, "weights_sha256") : "";
+  if (recorded.empty()) {
+    log.log(LogLevel::kWarn, "model '" + path + "' carries no weights digest (exported before it was "
+                             "recorded): its weights are not checked");
+    return;
+  }
+  const std::string actual = weightsDigest(module);
+  if (actual != recorded) {
+    throw ModelLoadError("model '" + path + "': its weights do not match the digest recorded at export (" +
+                         recorded.substr(0, 12) + "..., now " + actual.substr(0, 12) +
+                         "...): the file was changed after export");
+  }
 }
 
 }  // namespace
@@ -137,6 +180,7 @@ NmpClassifier::NmpClassifier(const std::string& model_path, ComputeDevice device
   if (!problems.str().empty()) {
     throw ModelLoadError("model '" + model_path + "' does not fit this tracker:" + problems.str());
   }
+  checkWeights(module, model_path, log);
 
   // TorchScript's first runs optimise the graph: warm up at load, not on the first frame. A model
   // whose forward takes other inputs fails here, at load, with the file's name.

@@ -6,6 +6,7 @@ feature layout is defined once in C++, and the model carries the schema version,
 normalisation and the settings it was trained with, which the C++ loader checks.
 (No `from __future__ import annotations` here: TorchScript 1.13 needs real annotations.)"""
 
+import hashlib
 from typing import List, Optional, Tuple
 
 import torch
@@ -81,6 +82,7 @@ class NmpNetwork(nn.Module):
     node_self_input: bool
     classes: List[str]
     training_info: str  # JSON: data, rate, commit and settings it was trained with (set by export)
+    weights_sha256: str  # weights_digest() at export; the C++ loader recomputes it
 
     def __init__(self, iterations: int = 4, window_frames: int = 3, use_velocity: bool = True,
                  use_track_nodes: bool = True, use_node_features: bool = True,
@@ -96,6 +98,7 @@ class NmpNetwork(nn.Module):
         self.node_self_input = node_self_input
         self.classes = list(CLASSES)
         self.training_info = "{}"
+        self.weights_sha256 = ""
         e = EMBEDDING
         self.norm_detection = Normaliser(DETECTION_DIM)
         self.norm_track = Normaliser(TRACK_DIM)
@@ -176,6 +179,16 @@ class NmpNetwork(nn.Module):
         last = self.logits_per_iteration(detection, track, detection_edge, track_edge, edge_source,
                                          edge_target, track_edge_track, track_edge_detection)[-1]
         return torch.sigmoid(last[0]), torch.sigmoid(last[1]), torch.sigmoid(last[2])
+
+
+def weights_digest(model: nn.Module) -> str:
+    """SHA-256 over the state dict in name order: each entry's name (UTF-8), a zero byte, then its
+    values as little-endian float32. NmpClassifier computes the same at load (nmp_classifier.cpp)."""
+    digest = hashlib.sha256()
+    for name, tensor in sorted(model.state_dict().items()):
+        digest.update(name.encode() + b"\0")
+        digest.update(tensor.detach().to("cpu", torch.float32).contiguous().numpy().astype("<f4").tobytes())
+    return digest.hexdigest()
 
 
 def focal_loss(logits: Tensor, labels: Tensor, gamma: float = 1.0, weights: Optional[Tensor] = None) -> Tensor:

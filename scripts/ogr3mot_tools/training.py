@@ -15,7 +15,7 @@ import torch
 from tqdm import tqdm
 
 from .nmp import (CLASSES, DETECTION_CLASS_COLUMNS, DETECTION_DIM, DETECTION_EDGE_DIM, MODEL_INPUTS, TRACK_DIM,
-                  TRACK_EDGE_DIM, NmpNetwork, focal_loss, graph_tensors)
+                  TRACK_EDGE_DIM, NmpNetwork, focal_loss, graph_tensors, weights_digest)
 
 Graph = Dict[str, np.ndarray]
 
@@ -288,6 +288,7 @@ def export(model: NmpNetwork, path: Path, config: TrainingConfig, extra: dict) -
             "feature_schema_version": model.feature_schema_version, "torch_version": torch.__version__}
     info.setdefault("commit", source_commit())
     model.training_info = json.dumps({k: v for k, v in info.items() if k not in ("history", "head_metrics")})
+    model.weights_sha256 = weights_digest(model)
     torch.jit.script(model).save(str(path))
     path.with_suffix(".json").write_text(json.dumps(info, indent=2))
 

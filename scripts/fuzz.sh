@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Builds the core's libFuzzer harnesses (test/fuzz) with clang, AddressSanitizer and
+# UndefinedBehaviorSanitizer, runs each for SECONDS on a copy of its seed corpus
+# (test/fuzz/corpus/<name>), and writes one JUnit file per harness (its exec count and covered
+# edges in the case's output) for scripts/summarize_test_results.py. A crash, a sanitizer
+# report, a timeout or an out-of-memory is a failure, its input kept beside the result file.
+# Usage: scripts/fuzz.sh RESULTS_DIR [SECONDS]     (CI: 60 s per harness; long runs: e.g. 3600)
+# Environment: OGR3MOT_FUZZ_BUILD (default /tmp/ogr3mot_fuzz-<uid>), OGR3MOT_JOBS (2).
+set -euo pipefail
+
+repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+results="${1:?usage: fuzz.sh RESULTS_DIR [SECONDS]}"
+seconds="${2:-60}"
+build="${OGR3MOT_FUZZ_BUILD:-/tmp/ogr3mot_fuzz-$(id -u)}"
+jobs="${OGR3MOT_JOBS:-2}"
+export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
+log() { echo "[fuzz] $*"; }
+
+# EIGEN_MALLOC_ALREADY_ALIGNED=1: as in scripts/sanitize.sh (Eigen and the uninstrumented PCL
+# must use one allocator).
+flags="-g -fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow -fno-sanitize-recover=all"
+flags+=" -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
+harnesses=(fuzz_sequence_reader fuzz_config_loader fuzz_tracker_step)
+start=$(date +%s)
+if ! CC=clang-14 CXX=clang++-14 cmake -S "$repo_root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+       -DCMAKE_CXX_FLAGS="$flags" -DOGR3MOT_WITH_ROS=OFF -DOGR3MOT_WITH_TORCH=OFF -DOGR3MOT_WITH_BEV=OFF \
+       -DOGR3MOT_WITH_PYTHON=OFF -DOGR3MOT_FUZZ=ON -DBUILD_TESTING=OFF >"${build}.log" 2>&1 ||
+   ! cmake --build "$build" -j"$jobs" --target "${harnesses[@]}" >>"${build}.log" 2>&1; then
+  tail -n 30 "${build}.log"
+  log "build failed (full log: ${build}.log)"
+  exit 1
+fi
+log "build took $(($(date +%s) - start)) s"
+
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+mkdir -p "$results"
+status=0
+for harness in "${harnesses[@]}"; do
+  name="${harness#fuzz_}"
+  work="${build}/corpus/${name}"
+  mkdir -p "$work"
+  log "${harness}: ${seconds} s"
+  output="${results}/fuzz-${name}.log"
+  failed=0
+  # New inputs go to the work folder; the seed corpus in the repository stays as it is.
+  "${build}/test/fuzz/${harness}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="${results}/fuzz-${name}-" "$work" \
+    "${repo_root}/test/fuzz/corpus/${name}" >"$output" 2>&1 || failed=1
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$output" | grep -o '[0-9]*$' || echo 0)
+  edges=$(grep -o 'cov: [0-9]*' "$output" | tail -n 1 | grep -o '[0-9]*' || echo 0)
+  log "${harness}: ${execs} executions, ${edges} covered edges$([ "$failed" -eq 1 ] && echo ', FAILED')"
+  [ "$failed" -eq 1 ] && { tail -n 30 "$output"; status=1; }
+  {
+    echo "<testsuites><testsuite name=\"fuzz-${name}\"><testcase name=\"${harness}\">"
+    [ "$failed" -eq 1 ] && echo "<failure message=\"crash or sanitizer report (see fuzz-${name}.log)\"/>"
+    echo "<system-out>${execs} executions, ${edges} covered edges in ${seconds} s</system-out>"
+    echo "</testcase></testsuite></testsuites>"
+  } >"${results}/fuzz-${name}.xml"
+done
+exit "$status"

@@ -1,0 +1,54 @@
+# ogr3mot pipeline parameters (CLI --config and the tracker nodelet's ~config_file).
+# Times are seconds and distances metres, so one file serves 2 Hz, 10 Hz and 20 Hz input.
+# This file: nuScenes-like detectors with velocity (CenterPoint, MEGVII), 7 classes.
+
+window_frames: 3              # T, frames in the graph (paper: 3)
+reset_on_jump_back: 1.0       # a frame this much older than the last resets the tracker
+output_coasting_tracks: true  # also report tracks not matched in the newest frame (docs/benchmarks.md)
+min_score: 0.0                # detections below this score never reach the graph
+validator:                    # implausible detections are rejected (counted: out_of_bounds)
+  max_range: 500.0            # m from the ego
+  max_box_size: 50.0          # m, any box dimension
+  max_speed: 100.0            # m/s, detector velocity
+budget:                       # per-frame work bound (docs/reliability.md); cuts are counted
+  max_detections_per_class: 500  # beyond it a class's lowest scores go (over_budget)
+  max_edges_per_node: 64      # edges of a node to one other frame, the nearest kept
+
+classifier: heuristic         # heuristic | oracle (needs ground truth) | nmp
+model_path: ""                # TorchScript model for nmp (relative to this file)
+device: cuda                  # cuda | cpu; cuda falls back to cpu without a GPU
+
+graph:
+  use_velocity: true                 # false for detectors without velocity (PointRCNN)
+  track_edges_same_class_only: true  # our addition: nuScenes forbids class changes
+  gate_track_edges: true             # our addition: classes.*.track_edge_gate
+
+updater:
+  matching: algorithm1          # algorithm1 (paper) | naive (ablation: newest-frame track edges) | mpn (baseline)
+  track_score: detection        # tracking_score from: detection (mean detector score) | classifier | geometric
+  node_threshold: 0.5           # paper: active at >= 0.5
+  edge_threshold: 0.5
+  birth_threshold: 1.0          # ours: above this a detection starts a track at once (1 = paper's two steps)
+  output_preliminary: false     # ours: also report preliminary detections (under their future track id)
+  max_time_since_update: 1.5    # termination (paper: 3 steps at 2 Hz = 1.5 s)
+  max_candidates_per_frame: 6   # bounds Algorithm 1's exhaustive search
+  seed: 0                       # random tie-break of Algorithm 1
+
+cross_class_duplicates:        # the paper's failure case (iii), off by default (docs/benchmarks.md)
+  suppress: false               # drop the lower-scored of two detections of different classes ...
+  max_distance: 1.0             # ... whose centres are closer than this (m)
+
+heuristic:
+  min_active_score: 0.3         # heuristic classifier: detections at or above are active
+
+# Graph truncation per class: a detection edge exists within max_speed * dt + detection_margin
+# (bird's-eye distance); a track edge within track_edge_gate.
+classes:
+  car:        {max_speed: 20.0, detection_margin: 2.0, track_edge_gate: 4.0}
+  bus:        {max_speed: 15.0, detection_margin: 3.0, track_edge_gate: 5.0}
+  truck:      {max_speed: 20.0, detection_margin: 3.0, track_edge_gate: 5.0}
+  trailer:    {max_speed: 15.0, detection_margin: 3.0, track_edge_gate: 5.0}
+  motorcycle: {max_speed: 20.0, detection_margin: 1.5, track_edge_gate: 3.0}
+  bicycle:    {max_speed: 10.0, detection_margin: 1.5, track_edge_gate: 2.5}
+  pedestrian: {max_speed: 3.0,  detection_margin: 1.0, track_edge_gate: 1.5}
+
