@@ -1,5 +1,6 @@
 #include "tracker_ros.h"
 
+#include <malloc.h>
 #include <ros/package.h>
 #include <tf2_eigen/tf2_eigen.h>
 
@@ -302,6 +303,10 @@ void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("tracker resets (time jumped back)", tracker_counters_.resets);
   status.add("invalid classifier scores (set to 0)", tracker_counters_.invalid_scores);
   status.add("edges over budget", tracker_counters_.edges_over_budget);
+  // The whole process's malloc heap (the manager's other nodelets included): a soak test reads
+  // its growth (test/ros/soak_check.py).
+  const struct mallinfo2 heap = mallinfo2();
+  status.add("heap in use (bytes)", heap.uordblks + heap.hblkhd);
   status.add("classifier", classifier_fallback_ ? std::string("heuristic (fallback)") : config_.classifier);
   status.add("model path", config_.model_path);
   status.add("device", config_.device);

@@ -58,7 +58,8 @@ log "fuzz step took $(($(date +%s) - fuzz_start)) s"
 
 # Every GoogleTest source must have produced a result file (a crashed or unbuilt test counts).
 expected=(--expect pytest --expect rostest-test_ros_detection_filter --expect rosunit-detection_filter_ros
-  --expect rostest-test_ros_launch_config --expect rosunit-launch_config)
+  --expect rostest-test_ros_launch_config --expect rosunit-launch_config
+  --expect rostest-test_ros_soak --expect rosunit-soak)
 for variant in nmp heuristic; do
   expected+=(--expect "rostest-test_ros_bag_regression_${variant}" --expect "rosunit-bag_regression_${variant}")
 done

@@ -85,3 +85,5 @@ add_rostest(ros/bag_regression_heuristic.test DEPENDENCIES ogr3mot_nodelets)
 add_rostest(ros/bag_regression_nmp.test DEPENDENCIES ogr3mot_nodelets)
 # tracker.launch takes the classifier and model from the config unless an argument overrides them.
 add_rostest(ros/launch_config.test DEPENDENCIES ogr3mot_nodelets)
+# 20,000 frames with resets, time jumps, tf gaps and bursts: heap, books and ids (soak_check.py).
+add_rostest(ros/soak.test DEPENDENCIES ogr3mot_nodelets)
