@@ -28,13 +28,15 @@ BevStyle styleFrom(::ros::NodeHandle& pnh) {
 }
 
 template <typename Message>
-void keep(std::deque<typename Message::ConstPtr>& queue, const typename Message::ConstPtr& message) {
+void keep(std::deque<typename Message::ConstPtr>& queue,
+          const typename Message::ConstPtr& message) {
   queue.push_back(message);
   while (queue.size() > kKeptMessages) queue.pop_front();
 }
 
 template <typename Message>
-typename Message::ConstPtr withStamp(const std::deque<typename Message::ConstPtr>& queue, const ::ros::Time& stamp) {
+typename Message::ConstPtr withStamp(const std::deque<typename Message::ConstPtr>& queue,
+                                     const ::ros::Time& stamp) {
   for (const auto& message : queue) {
     if (message->header.stamp == stamp) return message;
   }
@@ -61,9 +63,13 @@ BevImage::BevImage(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   image_publisher_ = nh.advertise<sensor_msgs::Image>("bev_image", 2);
   track_subscriber_ = nh.subscribe("tracks", 10, &BevImage::onTracks, this);
   detection_subscriber_ = nh.subscribe<ogr3mot::Detection3DArray>(
-      "detections", 10, [this](const ogr3mot::Detection3DArray::ConstPtr& m) { keep<ogr3mot::Detection3DArray>(detections_, m); });
+      "detections", 10, [this](const ogr3mot::Detection3DArray::ConstPtr& m) {
+        keep<ogr3mot::Detection3DArray>(detections_, m);
+      });
   ground_truth_subscriber_ = nh.subscribe<ogr3mot::Track3DArray>(
-      "ground_truth", 10, [this](const ogr3mot::Track3DArray::ConstPtr& m) { keep<ogr3mot::Track3DArray>(ground_truth_, m); });
+      "ground_truth", 10, [this](const ogr3mot::Track3DArray::ConstPtr& m) {
+        keep<ogr3mot::Track3DArray>(ground_truth_, m);
+      });
 }
 
 BevFrame BevImage::frameFor(const ogr3mot::Track3DArray& tracks) {
@@ -79,17 +85,21 @@ BevFrame BevImage::frameFor(const ogr3mot::Track3DArray& tracks) {
       frame.ego_yaw = std::atan2(r(1, 0), r(0, 0));
       for (const ogr3mot::Detection3D& d : detections->detections) {
         const ConvertedDetection converted = toCoreDetection(d, fixed_from_sensor);
-        if (converted.detection) frame.detections.push_back({converted.detection->box, converted.detection->object_class, 0});
+        if (converted.detection)
+          frame.detections.push_back(
+              {converted.detection->box, converted.detection->object_class, 0});
       }
     } catch (const tf2::TransformException& error) {
-      ROS_WARN_THROTTLE(5.0, "bev_image: no transform for the detections (%s); drawing tracks only", error.what());
+      ROS_WARN_THROTTLE(5.0, "bev_image: no transform for the detections (%s); drawing tracks only",
+                        error.what());
     }
   }
   if (const auto truth = withStamp<ogr3mot::Track3DArray>(ground_truth_, tracks.header.stamp)) {
     for (const ogr3mot::Track3D& box : truth->tracks) frame.ground_truth.push_back(boxOf(box));
   }
   char caption[96];
-  std::snprintf(caption, sizeof caption, "%s  t = %.2f s", tracks.header.frame_id.c_str(), tracks.header.stamp.toSec());
+  std::snprintf(caption, sizeof caption, "%s  t = %.2f s", tracks.header.frame_id.c_str(),
+                tracks.header.stamp.toSec());
   frame.caption = caption;
   return frame;
 }

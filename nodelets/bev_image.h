@@ -1,7 +1,5 @@
 #pragma once
 
-#include "messages.h"  // first: see messages.h
-
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -9,6 +7,7 @@
 #include <deque>
 #include <string>
 
+#include "messages.h"  // first: see messages.h
 #include "ogr3mot/bev_renderer.h"
 
 namespace ogr3mot::ros {
@@ -33,7 +32,7 @@ class BevImage {
   BevRenderer renderer_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  std::deque<ogr3mot::Detection3DArray::ConstPtr> detections_;   // newest last, a few kept
+  std::deque<ogr3mot::Detection3DArray::ConstPtr> detections_;  // newest last, a few kept
   std::deque<ogr3mot::Track3DArray::ConstPtr> ground_truth_;
   ::ros::Publisher image_publisher_;
   ::ros::Subscriber track_subscriber_;

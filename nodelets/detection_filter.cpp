@@ -39,8 +39,7 @@ void DetectionFilter::onDetections(const ogr3mot::Detection3DArray::ConstPtr& me
     return;
   }
   ROS_WARN_THROTTLE(5.0, "ogr3mot: dropped %zu of %zu detections (%lu dropped in total)", dropped,
-                    message->detections.size(),
-                    static_cast<unsigned long>(rejections_.total()));
+                    message->detections.size(), static_cast<unsigned long>(rejections_.total()));
   auto filtered = boost::make_shared<ogr3mot::Detection3DArray>();
   filtered->header = message->header;
   filtered->detections.reserve(message->detections.size() - dropped);

@@ -1,9 +1,8 @@
 #pragma once
 
-#include "messages.h"  // first: see messages.h
-
 #include <ros/ros.h>
 
+#include "messages.h"  // first: see messages.h
 #include "ogr3mot/detection_validator.h"
 
 namespace ogr3mot::ros {

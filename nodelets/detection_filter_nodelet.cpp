@@ -1,7 +1,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
-#include "impl_nodelet.h"
 #include "detection_filter.h"
+#include "impl_nodelet.h"
 
 namespace ogr3mot::ros {
 class DetectionFilterNodelet : public ImplNodelet<DetectionFilter> {};

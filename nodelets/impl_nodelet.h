@@ -1,11 +1,11 @@
 #pragma once
 
-#include "messages.h"  // first: see messages.h
-
 #include <nodelet/nodelet.h>
 
 #include <exception>
 #include <memory>
+
+#include "messages.h"  // first: see messages.h
 
 namespace ogr3mot::ros {
 

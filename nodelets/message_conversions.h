@@ -1,10 +1,9 @@
 #pragma once
 
-#include "messages.h"  // first: see messages.h
-
 #include <Eigen/Geometry>
 #include <optional>
 
+#include "messages.h"  // first: see messages.h
 #include "ogr3mot/detection.h"
 #include "ogr3mot/detection_validator.h"
 #include "ogr3mot/track.h"
@@ -18,9 +17,9 @@ struct ConvertedDetection {
   std::optional<Detection> detection;
   std::optional<RejectReason> rejection;
 };
-ConvertedDetection toCoreDetection(const ogr3mot::Detection3D& message,
-                                   const Eigen::Isometry3d& fixed_from_sensor =
-                                       Eigen::Isometry3d::Identity());
+ConvertedDetection toCoreDetection(
+    const ogr3mot::Detection3D& message,
+    const Eigen::Isometry3d& fixed_from_sensor = Eigen::Isometry3d::Identity());
 
 // Core track -> message (box conventions of msg/Track3D.msg).
 ogr3mot::Track3D toTrackMessage(const Track& track);

@@ -1,11 +1,10 @@
 #pragma once
 
-#include "messages.h"  // first: see messages.h
-
 #include <ros/console.h>
 
 #include <string>
 
+#include "messages.h"  // first: see messages.h
 #include "ogr3mot/log_sink.h"
 
 namespace ogr3mot::ros {
@@ -16,10 +15,18 @@ class RosLogSink : public LogSink {
   explicit RosLogSink(std::string name) : name_(std::move(name)) {}
   void log(LogLevel level, const std::string& message) override {
     switch (level) {
-      case LogLevel::kDebug: ROS_DEBUG_NAMED(name_, "%s", message.c_str()); break;
-      case LogLevel::kInfo: ROS_INFO_NAMED(name_, "%s", message.c_str()); break;
-      case LogLevel::kWarn: ROS_WARN_NAMED(name_, "%s", message.c_str()); break;
-      case LogLevel::kError: ROS_ERROR_NAMED(name_, "%s", message.c_str()); break;
+      case LogLevel::kDebug:
+        ROS_DEBUG_NAMED(name_, "%s", message.c_str());
+        break;
+      case LogLevel::kInfo:
+        ROS_INFO_NAMED(name_, "%s", message.c_str());
+        break;
+      case LogLevel::kWarn:
+        ROS_WARN_NAMED(name_, "%s", message.c_str());
+        break;
+      case LogLevel::kError:
+        ROS_ERROR_NAMED(name_, "%s", message.c_str());
+        break;
     }
   }
 

@@ -58,15 +58,15 @@ visualization_msgs::MarkerArray::Ptr TrackMarkers::trackMarkers(
     present.insert(track.id);
     const std_msgs::ColorRGBA colour = colourOf(track.id);
 
-    visualization_msgs::Marker box = baseMarker(tracks.header, "boxes", track.id,
-                                                visualization_msgs::Marker::CUBE);
+    visualization_msgs::Marker box =
+        baseMarker(tracks.header, "boxes", track.id, visualization_msgs::Marker::CUBE);
     box.pose = track.pose;
     box.scale = track.size;
     box.color = colour;
     markers->markers.push_back(box);
 
-    visualization_msgs::Marker label = baseMarker(tracks.header, "labels", track.id,
-                                                  visualization_msgs::Marker::TEXT_VIEW_FACING);
+    visualization_msgs::Marker label =
+        baseMarker(tracks.header, "labels", track.id, visualization_msgs::Marker::TEXT_VIEW_FACING);
     label.pose.position = track.pose.position;
     label.pose.position.z += 0.5 * track.size.z + 0.6;
     label.scale.z = 0.8;
@@ -78,8 +78,8 @@ visualization_msgs::MarkerArray::Ptr TrackMarkers::trackMarkers(
     label.text = text;
     markers->markers.push_back(label);
 
-    visualization_msgs::Marker arrow = baseMarker(tracks.header, "velocity", track.id,
-                                                  visualization_msgs::Marker::ARROW);
+    visualization_msgs::Marker arrow =
+        baseMarker(tracks.header, "velocity", track.id, visualization_msgs::Marker::ARROW);
     geometry_msgs::Point tip = track.pose.position;
     tip.x += track.velocity.x;  // one second ahead
     tip.y += track.velocity.y;
@@ -94,8 +94,8 @@ visualization_msgs::MarkerArray::Ptr TrackMarkers::trackMarkers(
     std::deque<geometry_msgs::Point>& trail = trails_[track.id];
     trail.push_back(track.pose.position);
     while (trail.size() > trail_length_) trail.pop_front();
-    visualization_msgs::Marker line = baseMarker(tracks.header, "trails", track.id,
-                                                 visualization_msgs::Marker::LINE_STRIP);
+    visualization_msgs::Marker line =
+        baseMarker(tracks.header, "trails", track.id, visualization_msgs::Marker::LINE_STRIP);
     line.points.assign(trail.begin(), trail.end());
     if (line.points.size() == 1) line.points.push_back(line.points.front());
     line.scale.x = 0.15;
@@ -108,8 +108,8 @@ visualization_msgs::MarkerArray::Ptr TrackMarkers::trackMarkers(
       continue;
     }
     for (const char* ns : kNamespaces) {
-      visualization_msgs::Marker gone = baseMarker(tracks.header, ns, it->first,
-                                                   visualization_msgs::Marker::CUBE);
+      visualization_msgs::Marker gone =
+          baseMarker(tracks.header, ns, it->first, visualization_msgs::Marker::CUBE);
       gone.action = visualization_msgs::Marker::DELETE;
       markers->markers.push_back(gone);
     }
@@ -121,14 +121,14 @@ visualization_msgs::MarkerArray::Ptr TrackMarkers::trackMarkers(
 visualization_msgs::MarkerArray::Ptr TrackMarkers::detectionMarkers(
     const ogr3mot::Detection3DArray& detections) {
   auto markers = boost::make_shared<visualization_msgs::MarkerArray>();
-  visualization_msgs::Marker clear = baseMarker(detections.header, "detections", 0,
-                                                visualization_msgs::Marker::CUBE);
+  visualization_msgs::Marker clear =
+      baseMarker(detections.header, "detections", 0, visualization_msgs::Marker::CUBE);
   clear.action = visualization_msgs::Marker::DELETEALL;  // the count changes every frame
   markers->markers.push_back(clear);
   std::uint32_t id = 0;
   for (const ogr3mot::Detection3D& detection : detections.detections) {
-    visualization_msgs::Marker box = baseMarker(detections.header, "detections", id++,
-                                                visualization_msgs::Marker::CUBE);
+    visualization_msgs::Marker box =
+        baseMarker(detections.header, "detections", id++, visualization_msgs::Marker::CUBE);
     box.pose = detection.pose;
     box.scale = detection.size;
     box.color.r = box.color.g = box.color.b = 0.7F;

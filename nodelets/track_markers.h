@@ -1,7 +1,5 @@
 #pragma once
 
-#include "messages.h"  // first: see messages.h
-
 #include <geometry_msgs/Point.h>
 #include <ros/ros.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -9,6 +7,7 @@
 #include <deque>
 #include <map>
 
+#include "messages.h"  // first: see messages.h
 
 namespace ogr3mot::ros {
 

@@ -2,6 +2,7 @@
 #include <ros/ros.h>
 
 #include <exception>
+#include <iostream>
 #include <memory>
 
 #include "tracker_ros.h"
@@ -13,6 +14,9 @@ int main(int argc, char** argv) {
     tracker = std::make_unique<ogr3mot::ros::TrackerRos>(ros::NodeHandle(), ros::NodeHandle("~"));
   } catch (const std::exception& error) {  // a bad config, model or device: say why, exit 1
     ROS_FATAL("ogr3mot tracker: cannot start: %s", error.what());
+    // rosconsole does not flush a message logged just before main returns (measured: nothing
+    // reached the terminal), so the reason goes to stderr directly as well.
+    std::cerr << "ogr3mot tracker: cannot start: " << error.what() << std::endl;
     return 1;
   }
   ros::AsyncSpinner spinner(2);

@@ -39,17 +39,17 @@ TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   pnh_.param("tf_timeout", tf_timeout_s_, tf_timeout_s_);
 
   config_ = readPipelineConfig(pnh_);
-  tracker_ = std::make_unique<Tracker>(config_.tracker, makePipelineClassifier(config_, log_), log_);
-  ROS_INFO("ogr3mot tracker: classifier %s, fixed frame '%s', T = %zu",
-           config_.classifier.c_str(), fixed_frame_.c_str(), config_.tracker.window_frames);
+  tracker_ =
+      std::make_unique<Tracker>(config_.tracker, makePipelineClassifier(config_, log_), log_);
+  ROS_INFO("ogr3mot tracker: classifier %s, fixed frame '%s', T = %zu", config_.classifier.c_str(),
+           fixed_frame_.c_str(), config_.tracker.window_frames);
 
   publisher_ = nh_.advertise<ogr3mot::Track3DArray>("tracks", 10);
   reset_service_ = pnh_.advertiseService("reset", &TrackerRos::onReset, this);
   diagnostics_.setHardwareID("ogr3mot_tracker");
   diagnostics_.add("tracker", this, &TrackerRos::produceDiagnostics);
-  diagnostics_timer_ = nh_.createTimer(::ros::Duration(1.0), [this](const ::ros::TimerEvent&) {
-    diagnostics_.force_update();
-  });
+  diagnostics_timer_ = nh_.createTimer(
+      ::ros::Duration(1.0), [this](const ::ros::TimerEvent&) { diagnostics_.force_update(); });
 
   subscriber_.subscribe(nh_, "detections", 10);
   // Registered before the tf filter, so it sees every message before the filter can pass it.
@@ -59,9 +59,8 @@ TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   tf_filter_ = std::make_unique<tf2_ros::MessageFilter<ogr3mot::Detection3DArray>>(
       subscriber_, tf_buffer_, fixed_frame_, static_cast<std::uint32_t>(tf_queue_size), nh_);
   tf_filter_->registerCallback(&TrackerRos::onDetections, this);
-  tf_filter_->registerFailureCallback(
-      boost::bind(&TrackerRos::onTransformFailure, this, boost::placeholders::_1,
-                  boost::placeholders::_2));
+  tf_filter_->registerFailureCallback(boost::bind(
+      &TrackerRos::onTransformFailure, this, boost::placeholders::_1, boost::placeholders::_2));
   worker_ = std::thread(&TrackerRos::workerLoop, this);
 }
 
@@ -97,7 +96,9 @@ void TrackerRos::stopCallbacks() {
   reset_service_.shutdown();
 }
 
-void TrackerRos::countDrop(const std::string& reason) { ++drops_[reason]; }
+void TrackerRos::countDrop(const std::string& reason) {
+  ++drops_[reason];
+}
 
 void TrackerRos::onArrival(const ogr3mot::Detection3DArray::ConstPtr& message) {
   const std::lock_guard<std::mutex> lock(mutex_);
@@ -114,8 +115,10 @@ void TrackerRos::expireWaiting() {
       continue;
     }
     countDrop("transform_timeout");
-    ROS_WARN_THROTTLE(5.0, "ogr3mot tracker: detections waited more than %.2f s for a transform "
-                      "to '%s'", tf_timeout_s_, fixed_frame_.c_str());
+    ROS_WARN_THROTTLE(5.0,
+                      "ogr3mot tracker: detections waited more than %.2f s for a transform "
+                      "to '%s'",
+                      tf_timeout_s_, fixed_frame_.c_str());
     it = waiting_.erase(it);
   }
 }
@@ -134,7 +137,7 @@ void TrackerRos::onTransformFailure(const ogr3mot::Detection3DArray::ConstPtr& m
                                     tf2_ros::FilterFailureReason reason) {
   const char* name = reason == tf2_ros::filter_failure_reasons::EmptyFrameID ? "empty_frame_id"
                      : reason == tf2_ros::filter_failure_reasons::OutTheBack ? "transform_too_old"
-                                                                              : "no_transform";
+                                                                             : "no_transform";
   const std::lock_guard<std::mutex> lock(mutex_);
   if (waiting_.erase(message.get()) == 0) return;  // already dropped on timeout
   countDrop(name);
@@ -198,7 +201,8 @@ void TrackerRos::process(const ogr3mot::Detection3DArray::ConstPtr& message) {
 void TrackerRos::onTrackerError(const std::string& what) {
   ++consecutive_errors_;
   tracker_->reset();
-  const bool fall_back = consecutive_errors_ >= kMaxConsecutiveErrors && config_.classifier != "heuristic";
+  const bool fall_back =
+      consecutive_errors_ >= kMaxConsecutiveErrors && config_.classifier != "heuristic";
   if (fall_back) {
     PipelineConfig heuristic = config_;
     heuristic.classifier = "heuristic";
@@ -208,12 +212,16 @@ void TrackerRos::onTrackerError(const std::string& what) {
   const std::lock_guard<std::mutex> lock(mutex_);
   countDrop("tracker_error");
   last_error_ = what;
-  ROS_ERROR_THROTTLE(1.0, "ogr3mot tracker: tracking a frame failed, frame dropped and tracks "
-                     "reset: %s", what.c_str());
+  ROS_ERROR_THROTTLE(1.0,
+                     "ogr3mot tracker: tracking a frame failed, frame dropped and tracks "
+                     "reset: %s",
+                     what.c_str());
   if (fall_back) {
     classifier_fallback_ = true;
-    ROS_ERROR("ogr3mot tracker: classifier '%s' failed %d frames in a row: the heuristic "
-              "classifier runs from now on", config_.classifier.c_str(), kMaxConsecutiveErrors);
+    ROS_ERROR(
+        "ogr3mot tracker: classifier '%s' failed %d frames in a row: the heuristic "
+        "classifier runs from now on",
+        config_.classifier.c_str(), kMaxConsecutiveErrors);
   }
 }
 
@@ -307,7 +315,8 @@ void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
   // its growth (test/ros/soak_check.py).
   const struct mallinfo2 heap = mallinfo2();
   status.add("heap in use (bytes)", heap.uordblks + heap.hblkhd);
-  status.add("classifier", classifier_fallback_ ? std::string("heuristic (fallback)") : config_.classifier);
+  status.add("classifier",
+             classifier_fallback_ ? std::string("heuristic (fallback)") : config_.classifier);
   status.add("model path", config_.model_path);
   status.add("device", config_.device);
   if (!last_error_.empty()) status.add("last error", last_error_);

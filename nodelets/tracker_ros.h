@@ -1,7 +1,5 @@
 #pragma once
 
-#include "messages.h"  // first: see messages.h
-
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <message_filters/subscriber.h>
 #include <ros/ros.h>
@@ -17,6 +15,7 @@
 #include <string>
 #include <thread>
 
+#include "messages.h"  // first: see messages.h
 #include "ogr3mot/pipeline_config.h"
 #include "ogr3mot/tracker.h"
 #include "ros_log_sink.h"
@@ -69,7 +68,7 @@ class TrackerRos {
   double deadline_s_ = 0.1;
   double tf_timeout_s_ = 0.2;
   RosLogSink log_;
-  PipelineConfig config_;  // kept for the heuristic fallback
+  PipelineConfig config_;             // kept for the heuristic fallback
   std::unique_ptr<Tracker> tracker_;  // used by the worker thread only
   int consecutive_errors_ = 0;        // worker thread only
 
@@ -95,7 +94,7 @@ class TrackerRos {
   std::uint64_t deadline_misses_ = 0;
   std::uint64_t received_at_last_report_ = 0;
   ::ros::WallTime last_report_ = ::ros::WallTime::now();
-  std::string last_error_;          // what the last failed frame threw ("" after a good frame)
+  std::string last_error_;            // what the last failed frame threw ("" after a good frame)
   bool classifier_fallback_ = false;  // the configured classifier failed: heuristic running
 
   tf2_ros::Buffer tf_buffer_;

@@ -69,7 +69,8 @@ def main() -> int:
             return 1
         peak_kb = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", run.stderr).group(1))
         t = json.loads(timing.read_text())
-    print(f"| {args.detections} detections / {args.frames} frames | {'nmp ' + args.model.name if args.model else 'heuristic'} "
+    classifier = 'nmp ' + args.model.name if args.model else 'heuristic'
+    print(f"| {args.detections} detections / {args.frames} frames | {classifier} "
           f"| {peak_kb / 1024:.0f} MB | {t['complete_ms_per_frame']:.1f} ms | {t['detection_nodes_per_frame']:.0f} | "
           f"{t['detection_edges_per_frame']:.0f} | {t['rejected_detections']} |")
     return 0

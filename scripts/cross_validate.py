@@ -58,7 +58,8 @@ def score(args: argparse.Namespace, split: str, tracker: str, out: Path, model: 
     if not metrics.exists():
         command = [sys.executable, str(SCRIPTS / "benchmark_tracking.py"), "--sequences", str(args.sequences),
                    "--dataroot", str(args.dataroot), "--version", args.version, "--split", split,
-                   "--config", str(args.track_config or args.config), "--trackers", tracker, "--jobs", "1", "--out", str(out)]
+                   "--config", str(args.track_config or args.config), "--trackers", tracker, "--jobs", "1",
+                   "--out", str(out)]
         if model is not None:
             command += ["--model", str(model)]
         run(command)

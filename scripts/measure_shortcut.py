@@ -54,10 +54,11 @@ def main() -> int:
     for name, s in statistics.items():
         print(s.row(name))
     training, model_inference = list(statistics.values())[:2]
-    print(f"gap training - inference (model): P(true | track edge) "
-          f"{training.p_true_with_track_edge - model_inference.p_true_with_track_edge:+.3f}, "
-          f"P(true | no track edge) {training.p_true_without_track_edge - model_inference.p_true_without_track_edge:+.3f}, "
-          f"trackless-true recall {training.trackless_true_recall - model_inference.trackless_true_recall:+.3f}")
+    with_edge = training.p_true_with_track_edge - model_inference.p_true_with_track_edge
+    without_edge = training.p_true_without_track_edge - model_inference.p_true_without_track_edge
+    recall = training.trackless_true_recall - model_inference.trackless_true_recall
+    print(f"gap training - inference (model): P(true | track edge) {with_edge:+.3f}, "
+          f"P(true | no track edge) {without_edge:+.3f}, trackless-true recall {recall:+.3f}")
     return 0
 
 

@@ -88,7 +88,8 @@ def run_row(args: argparse.Namespace) -> None:
         config = matching_config(args.config, row["matching"], folder)
     models = args.out / row.get("models_of", args.row)
     training_config = args.config if "models_of" in row else config
-    stages = [s for s in ("one", "two") if s in row.get("stages", ("one", "two")) and (s == "one" or args.stage == "two")]
+    stages = [s for s in ("one", "two")
+              if s in row.get("stages", ("one", "two")) and (s == "one" or args.stage == "two")]
     for stage in stages:
         model = models / f"stage_{stage}.pt"
         train(args, ROWS[row.get("models_of", args.row)], training_config, model,

@@ -46,6 +46,7 @@ apt_packages=(
   libopenblas0-pthread  # else Debian's torch multiplies with the reference BLAS (measured 3x slower)
   nlohmann-json3-dev libyaml-cpp-dev libssl-dev
   clang-14 libclang-rt-14-dev  # libFuzzer harnesses (scripts/fuzz.sh)
+  clang-format-14  # scripts/lint.sh
   xvfb xauth imagemagick
 )
 [ "$with_rviz" -eq 1 ] && apt_packages+=(rviz)
@@ -61,6 +62,7 @@ pip_packages=(
   "pytest>=7.2"
   "scipy>=1.10,<1.14"
   "tabulate==0.9.0"
+  "ruff==0.8.4"  # scripts/lint.sh
 )
 
 log() { echo "[setup] $*"; }

@@ -43,6 +43,9 @@ OGR3MOT_DEVEL="${workspace}/devel" "${venv_dir}/bin/python" -m pytest -q -p no:c
   --junitxml="${results_dir}/ogr3mot/pytest.xml" || pytest_status=$?
 [ "$pytest_status" -le 1 ] || log "pytest exited with status ${pytest_status}"
 
+log "format and lint checks (scripts/lint.sh)"
+"${repo_root}/scripts/lint.sh" "${results_dir}/ogr3mot" || log "lint step failed"
+
 log "building the core, torch classifier and CLI with plain CMake, no ROS (scripts/build_plain.sh)"
 "${repo_root}/scripts/build_plain.sh" "${results_dir}/ogr3mot" || log "plain-CMake step failed"
 
@@ -59,7 +62,8 @@ log "fuzz step took $(($(date +%s) - fuzz_start)) s"
 # Every GoogleTest source must have produced a result file (a crashed or unbuilt test counts).
 expected=(--expect pytest --expect rostest-test_ros_detection_filter --expect rosunit-detection_filter_ros
   --expect rostest-test_ros_launch_config --expect rosunit-launch_config
-  --expect rostest-test_ros_soak --expect rosunit-soak)
+  --expect rostest-test_ros_soak --expect rosunit-soak
+  --expect rostest-test_ros_node_exit --expect rosunit-node_exit)
 for variant in nmp heuristic; do
   expected+=(--expect "rostest-test_ros_bag_regression_${variant}" --expect "rosunit-bag_regression_${variant}")
 done
@@ -67,6 +71,6 @@ for source in "${repo_root}"/test/unit/test_*.cpp; do
   expected+=(--expect "gtest-$(basename "$source" .cpp)")
   [ "$(basename "$source" .cpp)" = test_torch_model ] || expected+=(--expect "sanitize-$(basename "$source" .cpp)")
 done
-expected+=(--expect sanitize-cli --expect plain-ctest)
+expected+=(--expect sanitize-cli --expect plain-ctest --expect lint)
 for harness in sequence_reader config_loader tracker_step; do expected+=(--expect "fuzz-${harness}"); done
 "${venv_dir}/bin/python" "${repo_root}/scripts/summarize_test_results.py" "$results_dir" "${expected[@]}"

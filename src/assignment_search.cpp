@@ -38,7 +38,8 @@ const AssignmentChoice& AssignmentSearch::select(std::vector<AssignmentCandidate
                    });
   group_start_.clear();
   for (std::size_t c = 0; c < candidates.size(); ++c) {
-    if (c == 0 || candidates[c].frame_slot != candidates[c - 1].frame_slot) group_start_.push_back(c);
+    if (c == 0 || candidates[c].frame_slot != candidates[c - 1].frame_slot)
+      group_start_.push_back(c);
   }
   group_start_.push_back(candidates.size());
 
@@ -80,9 +81,8 @@ void AssignmentSearch::visit(std::size_t group, int quality, double score_sum) {
 void AssignmentSearch::consider(int quality, double score_sum) {
   const bool better =
       quality > best_quality_ ||
-      (quality == best_quality_ &&
-       (chosen_.size() < best_size_ ||
-        (chosen_.size() == best_size_ && score_sum > best_score_sum_)));
+      (quality == best_quality_ && (chosen_.size() < best_size_ ||
+                                    (chosen_.size() == best_size_ && score_sum > best_score_sum_)));
   const bool tied =
       quality == best_quality_ && chosen_.size() == best_size_ && score_sum == best_score_sum_;
   if (better) {

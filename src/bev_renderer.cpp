@@ -1,9 +1,8 @@
 #include "ogr3mot/bev_renderer.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <array>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <unordered_set>
 
 namespace ogr3mot {
@@ -46,35 +45,43 @@ void BevRenderer::drawBox(cv::Mat& image, const BevBox& box, const cv::Scalar& c
   const Eigen::Vector2d along(std::cos(b.yaw), std::sin(b.yaw));
   const Eigen::Vector2d across(-along.y(), along.x());
   const std::array<Eigen::Vector2d, 4> corners = {
-      centre + along * b.length / 2 + across * b.width / 2, centre + along * b.length / 2 - across * b.width / 2,
-      centre - along * b.length / 2 - across * b.width / 2, centre - along * b.length / 2 + across * b.width / 2};
+      centre + along * b.length / 2 + across * b.width / 2,
+      centre + along * b.length / 2 - across * b.width / 2,
+      centre - along * b.length / 2 - across * b.width / 2,
+      centre - along * b.length / 2 + across * b.width / 2};
   std::vector<cv::Point> polygon;
   for (const Eigen::Vector2d& corner : corners) polygon.push_back(toPixel(corner));
   cv::polylines(image, polygon, true, colour, thickness, cv::LINE_AA);
   // Heading tick from the centre to the front edge.
-  cv::line(image, toPixel(centre), toPixel(centre + along * b.length / 2), colour, thickness, cv::LINE_AA);
+  cv::line(image, toPixel(centre), toPixel(centre + along * b.length / 2), colour, thickness,
+           cv::LINE_AA);
 }
 
 void BevRenderer::drawRings(cv::Mat& image) const {
   const cv::Point centre(style_.width_px / 2, style_.height_px / 2);
-  const double max_range = std::hypot(style_.width_px, style_.height_px) * style_.metres_per_pixel / 2;
+  const double max_range =
+      std::hypot(style_.width_px, style_.height_px) * style_.metres_per_pixel / 2;
   for (double r = kRingSpacing; r < max_range; r += kRingSpacing) {
     cv::circle(image, centre, static_cast<int>(r / style_.metres_per_pixel), kRing, 1, cv::LINE_AA);
   }
   // The ego as a small triangle pointing forward (up).
-  const std::vector<cv::Point> ego = {centre + cv::Point(0, -10), centre + cv::Point(-6, 6), centre + cv::Point(6, 6)};
+  const std::vector<cv::Point> ego = {centre + cv::Point(0, -10), centre + cv::Point(-6, 6),
+                                      centre + cv::Point(6, 6)};
   cv::fillConvexPoly(image, ego, kText, cv::LINE_AA);
 }
 
 void BevRenderer::drawLegend(cv::Mat& image, const BevFrame& frame) const {
   const auto text = [&](const std::string& s, int row, const cv::Scalar& colour) {
-    cv::putText(image, s, {10, 22 + 20 * row}, cv::FONT_HERSHEY_SIMPLEX, 0.5, colour, 1, cv::LINE_AA);
+    cv::putText(image, s, {10, 22 + 20 * row}, cv::FONT_HERSHEY_SIMPLEX, 0.5, colour, 1,
+                cv::LINE_AA);
   };
   if (!frame.caption.empty()) text(frame.caption, 0, kText);
   text("detections " + std::to_string(frame.detections.size()), 1, kDetection);
   text("tracks " + std::to_string(frame.tracks.size()), 2, trackColour(1));
-  if (!frame.ground_truth.empty()) text("ground truth " + std::to_string(frame.ground_truth.size()), 3, kGroundTruth);
-  text(std::to_string(static_cast<int>(kRingSpacing)) + " m rings", 4, kRing + cv::Scalar(60, 60, 60));
+  if (!frame.ground_truth.empty())
+    text("ground truth " + std::to_string(frame.ground_truth.size()), 3, kGroundTruth);
+  text(std::to_string(static_cast<int>(kRingSpacing)) + " m rings", 4,
+       kRing + cv::Scalar(60, 60, 60));
 }
 
 void BevRenderer::updateTrails(const BevFrame& frame) {
@@ -86,7 +93,8 @@ void BevRenderer::updateTrails(const BevFrame& frame) {
     while (trail.size() > style_.trail_length) trail.pop_front();
   }
   for (auto it = trails_.begin(); it != trails_.end();) {
-    it = present.count(it->first) ? std::next(it) : trails_.erase(it);  // ended tracks leave no trail
+    it = present.count(it->first) ? std::next(it)
+                                  : trails_.erase(it);  // ended tracks leave no trail
   }
 }
 
@@ -105,8 +113,9 @@ cv::Mat BevRenderer::render(const BevFrame& frame) {
       cv::line(image, toPixel(trail[k - 1]), toPixel(trail[k]), colour, 1, cv::LINE_AA);
     }
     drawBox(image, track, colour, 2);
-    cv::putText(image, std::to_string(track.id), toPixel(track.box.center.head<2>()) + cv::Point2f(6, -6),
-                cv::FONT_HERSHEY_SIMPLEX, 0.4, colour, 1, cv::LINE_AA);
+    cv::putText(image, std::to_string(track.id),
+                toPixel(track.box.center.head<2>()) + cv::Point2f(6, -6), cv::FONT_HERSHEY_SIMPLEX,
+                0.4, colour, 1, cv::LINE_AA);
   }
   drawLegend(image, frame);
   return image;

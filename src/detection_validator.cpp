@@ -7,14 +7,22 @@ namespace ogr3mot {
 
 std::string_view rejectReasonName(RejectReason reason) {
   switch (reason) {
-    case RejectReason::kNonFinite: return "non_finite";
-    case RejectReason::kNonPositiveSize: return "non_positive_size";
-    case RejectReason::kScoreOutOfRange: return "score_out_of_range";
-    case RejectReason::kBelowMinScore: return "below_min_score";
-    case RejectReason::kUnknownClass: return "unknown_class";
-    case RejectReason::kCrossClassDuplicate: return "cross_class_duplicate";
-    case RejectReason::kOutOfBounds: return "out_of_bounds";
-    case RejectReason::kOverBudget: return "over_budget";
+    case RejectReason::kNonFinite:
+      return "non_finite";
+    case RejectReason::kNonPositiveSize:
+      return "non_positive_size";
+    case RejectReason::kScoreOutOfRange:
+      return "score_out_of_range";
+    case RejectReason::kBelowMinScore:
+      return "below_min_score";
+    case RejectReason::kUnknownClass:
+      return "unknown_class";
+    case RejectReason::kCrossClassDuplicate:
+      return "cross_class_duplicate";
+    case RejectReason::kOutOfBounds:
+      return "out_of_bounds";
+    case RejectReason::kOverBudget:
+      return "over_budget";
   }
   return "unknown_reason";
 }
@@ -46,15 +54,17 @@ std::optional<RejectReason> DetectionValidator::check(const Detection& detection
   }
   if (detection.score < 0.0 || detection.score > 1.0) return RejectReason::kScoreOutOfRange;
   // Written as !(x <= bound), so a non-finite ego position rejects too.
-  const bool in_bounds = (box.center - ego).norm() <= config_.max_range &&
-                         std::max({box.width, box.length, box.height}) <= config_.max_box_size &&
-                         (!detection.has_velocity || detection.velocity.norm() <= config_.max_speed);
+  const bool in_bounds =
+      (box.center - ego).norm() <= config_.max_range &&
+      std::max({box.width, box.length, box.height}) <= config_.max_box_size &&
+      (!detection.has_velocity || detection.velocity.norm() <= config_.max_speed);
   if (!in_bounds) return RejectReason::kOutOfBounds;
   if (detection.score < config_.min_score) return RejectReason::kBelowMinScore;
   return std::nullopt;
 }
 
-std::size_t DetectionValidator::filter(std::vector<Detection>& detections, RejectionCounter& counter,
+std::size_t DetectionValidator::filter(std::vector<Detection>& detections,
+                                       RejectionCounter& counter,
                                        const Eigen::Vector3d& ego) const {
   const auto first_removed =
       std::remove_if(detections.begin(), detections.end(), [&](const Detection& detection) {

@@ -11,7 +11,8 @@ std::size_t DuplicateSuppressor::suppress(std::vector<Detection>& detections,
   const auto x_of = [&](std::size_t i) { return detections[i].box.center.x(); };
   order_.resize(detections.size());
   std::iota(order_.begin(), order_.end(), 0);
-  std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) { return x_of(a) < x_of(b); });
+  std::sort(order_.begin(), order_.end(),
+            [&](std::size_t a, std::size_t b) { return x_of(a) < x_of(b); });
   by_score_.resize(detections.size());
   std::iota(by_score_.begin(), by_score_.end(), 0);
   std::stable_sort(by_score_.begin(), by_score_.end(), [&](std::size_t a, std::size_t b) {

@@ -19,7 +19,8 @@ std::size_t FrameBudget::apply(std::vector<Detection>& detections, RejectionCoun
   keep_.assign(detections.size(), false);
   per_class.fill(0);
   for (const std::size_t i : order_) {
-    keep_[i] = ++per_class[classIndex(detections[i].object_class)] <= config_.max_detections_per_class;
+    keep_[i] =
+        ++per_class[classIndex(detections[i].object_class)] <= config_.max_detections_per_class;
   }
   std::size_t out = 0;
   for (std::size_t i = 0; i < detections.size(); ++i) {

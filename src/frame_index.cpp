@@ -1,8 +1,7 @@
 #include "frame_index.h"
 
-#include <pcl/search/impl/flann_search.hpp>
-
 #include <cmath>
+#include <pcl/search/impl/flann_search.hpp>
 
 #include "ogr3mot/tracking_graph.h"
 

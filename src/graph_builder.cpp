@@ -11,7 +11,9 @@ namespace ogr3mot {
 
 namespace {
 
-Eigen::Vector3d sizeOf(const Box3D& box) { return {box.width, box.length, box.height}; }
+Eigen::Vector3d sizeOf(const Box3D& box) {
+  return {box.width, box.length, box.height};
+}
 
 void writePosition(const Eigen::Vector3d& position, const Eigen::Vector3d& center, float* f) {
   for (int k = 0; k < 3; ++k) f[k] = static_cast<float>(position(k) - center(k));
@@ -26,12 +28,12 @@ void appendDetectionEdgeFeatures(const Detection& a, const Detection& b, double 
   const Eigen::Vector3d ds = sizeOf(b.box) - sizeOf(a.box);
   const Eigen::Vector2d forward = dp.head<2>() - va * dt;
   const Eigen::Vector2d backward = -dp.head<2>() + vb * dt;
-  features.insert(features.end(),
-                  {static_cast<float>(dt), static_cast<float>(dp.x()), static_cast<float>(dp.y()),
-                   static_cast<float>(dp.z()), static_cast<float>(ds.x()),
-                   static_cast<float>(ds.y()), static_cast<float>(ds.z()),
-                   static_cast<float>(forward.x()), static_cast<float>(forward.y()),
-                   static_cast<float>(backward.x()), static_cast<float>(backward.y())});
+  features.insert(
+      features.end(),
+      {static_cast<float>(dt), static_cast<float>(dp.x()), static_cast<float>(dp.y()),
+       static_cast<float>(dp.z()), static_cast<float>(ds.x()), static_cast<float>(ds.y()),
+       static_cast<float>(ds.z()), static_cast<float>(forward.x()), static_cast<float>(forward.y()),
+       static_cast<float>(backward.x()), static_cast<float>(backward.y())});
 }
 
 // No index subset: every point of a query cloud is searched.
@@ -76,19 +78,20 @@ class GraphBuilder::Impl {
   void searchTrackEdges(std::size_t num_slots);
   void addTrackEdges(TrackingGraph& graph);
   // Cuts each point's neighbours beyond max_edges_per_node to the nearest ones.
-  void keepNearest(Neighbours& neighbours, const std::vector<std::vector<float>>& squared_distances);
+  void keepNearest(Neighbours& neighbours,
+                   const std::vector<std::vector<float>>& squared_distances);
 
   GraphBuilderConfig config_;
   // One per frame of the window and spare ones to reuse; a deque so references stay valid.
   std::deque<FrameIndex> frame_indices_;
-  std::vector<FrameIndex*> slot_index_;         // the index of each window slot
+  std::vector<FrameIndex*> slot_index_;        // the index of each window slot
   std::vector<std::int64_t> slot_first_node_;  // the first detection node of each slot
   std::vector<const Detection*> node_detection_;
   Eigen::Vector3d center_ = Eigen::Vector3d::Zero();
   std::vector<Box3D> track_node_box_;
   std::vector<ObjectClass> track_node_class_;
-  std::vector<std::size_t> track_node_row_;    // the node's point in its TrackNodeGroup
-  std::vector<TrackNodeGroup> track_groups_;   // [slot][class], flattened
+  std::vector<std::size_t> track_node_row_;   // the node's point in its TrackNodeGroup
+  std::vector<TrackNodeGroup> track_groups_;  // [slot][class], flattened
   Neighbours neighbours_;
   std::vector<std::vector<float>> squared_distances_;
   std::vector<std::size_t> nearest_;  // scratch of keepNearest
@@ -105,8 +108,12 @@ void GraphBuilder::build(const FrameWindow& window, const std::vector<TrackRecor
                          TrackingGraph& graph) {
   impl_->build(window, tracks, graph);
 }
-const GraphBuilderConfig& GraphBuilder::config() const { return impl_->config(); }
-std::uint64_t GraphBuilder::droppedEdges() const { return impl_->droppedEdges(); }
+const GraphBuilderConfig& GraphBuilder::config() const {
+  return impl_->config();
+}
+std::uint64_t GraphBuilder::droppedEdges() const {
+  return impl_->droppedEdges();
+}
 double GraphBuilder::detectionEdgeGate(ObjectClass object_class, double dt) const {
   return impl_->detectionEdgeGate(object_class, dt);
 }
@@ -117,7 +124,7 @@ double GraphBuilder::Impl::detectionEdgeGate(ObjectClass object_class, double dt
 }
 
 void GraphBuilder::Impl::build(const FrameWindow& window, const std::vector<TrackRecord>& tracks,
-                         TrackingGraph& graph) {
+                               TrackingGraph& graph) {
   graph.clear();
   graph.num_frames = static_cast<int>(window.size());
   indexWindow(window);
@@ -181,8 +188,9 @@ void GraphBuilder::Impl::addDetectionNodes(const FrameWindow& window, TrackingGr
   }
 }
 
-void GraphBuilder::Impl::addTrackNodes(const FrameWindow& window, const std::vector<TrackRecord>& tracks,
-                                 TrackingGraph& graph) {
+void GraphBuilder::Impl::addTrackNodes(const FrameWindow& window,
+                                       const std::vector<TrackRecord>& tracks,
+                                       TrackingGraph& graph) {
   track_node_box_.clear();
   track_node_class_.clear();
   track_node_row_.clear();
@@ -244,7 +252,8 @@ void GraphBuilder::Impl::addDetectionEdges(const FrameWindow& window, TrackingGr
 }
 
 const FrameIndex::EdgesFrom& GraphBuilder::Impl::edgesBetween(const FrameWindow& window,
-                                                        std::size_t earlier, std::size_t later) {
+                                                              std::size_t earlier,
+                                                              std::size_t later) {
   const WindowFrame& earlier_frame = window.at(earlier);
   FrameIndex& later_index = *slot_index_[later];
   if (const FrameIndex::EdgesFrom* edges = later_index.edgesFrom(earlier_frame.uid)) return *edges;
@@ -256,8 +265,8 @@ const FrameIndex::EdgesFrom& GraphBuilder::Impl::edgesBetween(const FrameWindow&
 // max_speed * dt + detection_margin. One batched search per class: the earlier frame's
 // detections against the later frame's tree.
 void GraphBuilder::Impl::searchDetectionEdges(const WindowFrame& earlier,
-                                        const FrameIndex& earlier_index,
-                                        const WindowFrame& later, FrameIndex& later_index) {
+                                              const FrameIndex& earlier_index,
+                                              const WindowFrame& later, FrameIndex& later_index) {
   FrameIndex::EdgesFrom& edges = later_index.startEdgesFrom(earlier.uid);
   const double dt = later.timestamp - earlier.timestamp;
   for (std::size_t c = 0; c < kNumObjectClasses; ++c) {
@@ -285,7 +294,7 @@ void GraphBuilder::Impl::searchDetectionEdges(const WindowFrame& earlier,
 }
 
 void GraphBuilder::Impl::keepNearest(Neighbours& neighbours,
-                               const std::vector<std::vector<float>>& squared_distances) {
+                                     const std::vector<std::vector<float>>& squared_distances) {
   for (std::size_t point = 0; point < neighbours.size(); ++point) {
     auto& found = neighbours[point];
     if (found.size() <= config_.max_edges_per_node) continue;  // the common case: untouched
@@ -303,7 +312,8 @@ void GraphBuilder::Impl::keepNearest(Neighbours& neighbours,
   }
 }
 
-bool GraphBuilder::Impl::joinsTrackEdge(ObjectClass track_class, std::size_t detection_class) const {
+bool GraphBuilder::Impl::joinsTrackEdge(ObjectClass track_class,
+                                        std::size_t detection_class) const {
   return !config_.track_edges_same_class_only || detection_class == classIndex(track_class);
 }
 
@@ -313,9 +323,8 @@ void GraphBuilder::Impl::searchTrackEdges(std::size_t num_slots) {
       TrackNodeGroup& group = groupOf(track_class, slot);
       if (group.points.empty()) continue;
       const auto object_class = static_cast<ObjectClass>(track_class);
-      const double gate = config_.gate_track_edges
-                              ? config_.gates[track_class].track_edge_gate
-                              : std::numeric_limits<float>::max();
+      const double gate = config_.gate_track_edges ? config_.gates[track_class].track_edge_gate
+                                                   : std::numeric_limits<float>::max();
       for (std::size_t c = 0; c < kNumObjectClasses; ++c) {
         const FrameIndex::ClassPoints& detections = slot_index_[slot]->points(c);
         if (!joinsTrackEdge(object_class, c) || detections.cloud->empty()) continue;

@@ -13,7 +13,9 @@ ObjectClass classOfRow(const std::vector<float>& features, std::size_t row, int 
   return static_cast<ObjectClass>(hot);
 }
 
-float unitClamp(double value) { return static_cast<float>(std::clamp(value, 0.0, 1.0)); }
+float unitClamp(double value) {
+  return static_cast<float>(std::clamp(value, 0.0, 1.0));
+}
 
 }  // namespace
 
@@ -31,13 +33,12 @@ void HeuristicClassifier::classify(const TrackingGraph& graph, GraphScores& scor
   for (std::size_t e = 0; e < graph.numDetectionEdges(); ++e) {
     const float* f = graph.detection_edge_features.data() + e * kDetectionEdgeFeatureDim;
     const double dt = f[0];
-    const double residual =
-        graph_config_.use_velocity
-            ? std::min(std::hypot(f[7], f[8]), std::hypot(f[9], f[10]))
-            : std::hypot(f[1], f[2]);
-    const ObjectClass object_class =
-        classOfRow(graph.detection_features, static_cast<std::size_t>(graph.detection_edge_source[e]),
-                   kDetectionFeatureDim, kDetectionClassColumn);
+    const double residual = graph_config_.use_velocity
+                                ? std::min(std::hypot(f[7], f[8]), std::hypot(f[9], f[10]))
+                                : std::hypot(f[1], f[2]);
+    const ObjectClass object_class = classOfRow(
+        graph.detection_features, static_cast<std::size_t>(graph.detection_edge_source[e]),
+        kDetectionFeatureDim, kDetectionClassColumn);
     const ClassGate& gate = graph_config_.gates[classIndex(object_class)];
     scores.detection_edge[e] =
         unitClamp(1.0 - residual / (gate.max_speed * dt + gate.detection_margin));

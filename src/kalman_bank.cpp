@@ -2,8 +2,8 @@
 
 #include <array>
 #include <cmath>
-#include <utility>
 #include <stdexcept>
+#include <utility>
 
 namespace ogr3mot {
 
@@ -29,7 +29,8 @@ void kalmanUpdate(KalmanState& state, const std::array<int, M>& measured,
   state.mean(kYaw) = wrapAngle(state.mean(kYaw));
 }
 
-constexpr std::array<int, kBoxMeasurementDim> kBoxStates = {kX, kY, kZ, kYaw, kLength, kWidth, kHeight};
+constexpr std::array<int, kBoxMeasurementDim> kBoxStates = {kX,      kY,     kZ,     kYaw,
+                                                            kLength, kWidth, kHeight};
 constexpr std::array<int, kBoxMeasurementDim + 2> kBoxAndVelocityStates = {
     kX, kY, kZ, kYaw, kLength, kWidth, kHeight, kVx, kVy};
 

@@ -21,15 +21,19 @@ struct InputArray {
   std::size_t elements;
   std::int64_t columns;  // 0: a vector
   torch::ScalarType type;
-  std::size_t bytes() const { return elements * (type == torch::kFloat32 ? sizeof(float) : sizeof(std::int64_t)); }
+  std::size_t bytes() const {
+    return elements * (type == torch::kFloat32 ? sizeof(float) : sizeof(std::int64_t));
+  }
 };
 
 std::array<InputArray, 8> inputArrays(const TrackingGraph& g) {
-  return {{{g.detection_features.data(), g.detection_features.size(), kDetectionFeatureDim, torch::kFloat32},
-           {g.track_features.data(), g.track_features.size(), kTrackFeatureDim, torch::kFloat32},
-           {g.detection_edge_features.data(), g.detection_edge_features.size(), kDetectionEdgeFeatureDim,
+  return {{{g.detection_features.data(), g.detection_features.size(), kDetectionFeatureDim,
             torch::kFloat32},
-           {g.track_edge_features.data(), g.track_edge_features.size(), kTrackEdgeFeatureDim, torch::kFloat32},
+           {g.track_features.data(), g.track_features.size(), kTrackFeatureDim, torch::kFloat32},
+           {g.detection_edge_features.data(), g.detection_edge_features.size(),
+            kDetectionEdgeFeatureDim, torch::kFloat32},
+           {g.track_edge_features.data(), g.track_edge_features.size(), kTrackEdgeFeatureDim,
+            torch::kFloat32},
            {g.detection_edge_source.data(), g.detection_edge_source.size(), 0, torch::kInt64},
            {g.detection_edge_target.data(), g.detection_edge_target.size(), 0, torch::kInt64},
            {g.track_edge_track_node.data(), g.track_edge_track_node.size(), 0, torch::kInt64},
@@ -39,14 +43,17 @@ std::array<InputArray, 8> inputArrays(const TrackingGraph& g) {
 // A tensor over memory owned elsewhere (the graph or a staging buffer); the model only reads it.
 torch::Tensor view(void* data, const InputArray& array, const torch::Device& device) {
   const auto options = torch::TensorOptions().dtype(array.type).device(device);
-  if (array.columns == 0) return torch::from_blob(data, {static_cast<std::int64_t>(array.elements)}, options);
-  return torch::from_blob(data, {static_cast<std::int64_t>(array.elements) / array.columns, array.columns},
-                          options);
+  if (array.columns == 0)
+    return torch::from_blob(data, {static_cast<std::int64_t>(array.elements)}, options);
+  return torch::from_blob(
+      data, {static_cast<std::int64_t>(array.elements) / array.columns, array.columns}, options);
 }
 
 constexpr std::size_t kAlignment = 256;  // keeps every device view aligned for vector loads
 
-std::size_t aligned(std::size_t bytes) { return (bytes + kAlignment - 1) / kAlignment * kAlignment; }
+std::size_t aligned(std::size_t bytes) {
+  return (bytes + kAlignment - 1) / kAlignment * kAlignment;
+}
 
 template <typename T>
 T attribute(const torch::jit::Module& module, const std::string& path, const char* name) {
@@ -70,11 +77,12 @@ std::array<torch::Tensor, 3> checkedOutputs(const c10::IValue& output, const Tra
   };
   if (!output.isTuple()) return fail("is a " + output.tagKind() + ", not a tuple of 3 tensors");
   const auto& elements = output.toTupleRef().elements();
-  if (elements.size() != 3) return fail("has " + std::to_string(elements.size()) + " elements, not 3");
+  if (elements.size() != 3)
+    return fail("has " + std::to_string(elements.size()) + " elements, not 3");
   // Counted from the model's inputs (the rows it was given), not the graph's bookkeeping.
-  const std::array<std::size_t, 3> expected = {graph.detection_features.size() / kDetectionFeatureDim,
-                                               graph.detection_edge_source.size(),
-                                               graph.track_edge_detection.size()};
+  const std::array<std::size_t, 3> expected = {
+      graph.detection_features.size() / kDetectionFeatureDim, graph.detection_edge_source.size(),
+      graph.track_edge_detection.size()};
   std::array<torch::Tensor, 3> tensors;
   for (std::size_t k = 0; k < 3; ++k) {
     if (!elements[k].isTensor()) return fail("element " + std::to_string(k) + " is not a tensor");
@@ -91,9 +99,12 @@ std::array<torch::Tensor, 3> checkedOutputs(const c10::IValue& output, const Tra
 // byte, its float32 values; scripts/ogr3mot_tools/nmp.py weights_digest() writes the same.
 std::string weightsDigest(const torch::jit::Module& module) {
   std::map<std::string, torch::Tensor> entries;
-  for (const auto& parameter : module.named_parameters(/*recurse=*/true)) entries[parameter.name] = parameter.value;
-  for (const auto& buffer : module.named_buffers(/*recurse=*/true)) entries[buffer.name] = buffer.value;
-  const std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> context(EVP_MD_CTX_new(), EVP_MD_CTX_free);
+  for (const auto& parameter : module.named_parameters(/*recurse=*/true))
+    entries[parameter.name] = parameter.value;
+  for (const auto& buffer : module.named_buffers(/*recurse=*/true))
+    entries[buffer.name] = buffer.value;
+  const std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> context(EVP_MD_CTX_new(),
+                                                                        EVP_MD_CTX_free);
   EVP_DigestInit_ex(context.get(), EVP_sha256(), nullptr);
   for (const auto& [name, tensor] : entries) {
     EVP_DigestUpdate(context.get(), name.c_str(), name.size() + 1);  // with its terminating zero
@@ -104,23 +115,27 @@ std::string weightsDigest(const torch::jit::Module& module) {
   unsigned int length = 0;
   EVP_DigestFinal_ex(context.get(), digest, &length);
   std::ostringstream hex;
-  for (unsigned int k = 0; k < length; ++k) hex << std::hex << std::setw(2) << std::setfill('0') << int{digest[k]};
+  for (unsigned int k = 0; k < length; ++k)
+    hex << std::hex << std::setw(2) << std::setfill('0') << int{digest[k]};
   return hex.str();
 }
 
 // A model exported with a weights digest must still have those weights (a file damaged in
 // copying or edited by hand is refused); one exported before digests loads with a warning.
 void checkWeights(const torch::jit::Module& module, const std::string& path, LogSink& log) {
-  const std::string recorded =
-      module.hasattr("weights_sha256") ? attribute<std::string>(module, path, "weights_sha256") : "";
+  const std::string recorded = module.hasattr("weights_sha256")
+                                   ? attribute<std::string>(module, path, "weights_sha256")
+                                   : "";
   if (recorded.empty()) {
-    log.log(LogLevel::kWarn, "model '" + path + "' carries no weights digest (exported before it was "
-                             "recorded): its weights are not checked");
+    log.log(LogLevel::kWarn, "model '" + path +
+                                 "' carries no weights digest (exported before it was "
+                                 "recorded): its weights are not checked");
     return;
   }
   const std::string actual = weightsDigest(module);
   if (actual != recorded) {
-    throw ModelLoadError("model '" + path + "': its weights do not match the digest recorded at export (" +
+    throw ModelLoadError("model '" + path +
+                         "': its weights do not match the digest recorded at export (" +
                          recorded.substr(0, 12) + "..., now " + actual.substr(0, 12) +
                          "...): the file was changed after export");
   }
@@ -154,7 +169,8 @@ NmpClassifier::NmpClassifier(const std::string& model_path, ComputeDevice device
   torch::jit::Module& module = runtime_->model.module();
   info_.feature_schema_version =
       static_cast<int>(attribute<std::int64_t>(module, model_path, "feature_schema_version"));
-  info_.window_frames = static_cast<int>(attribute<std::int64_t>(module, model_path, "window_frames"));
+  info_.window_frames =
+      static_cast<int>(attribute<std::int64_t>(module, model_path, "window_frames"));
   info_.iterations = static_cast<int>(attribute<std::int64_t>(module, model_path, "iterations"));
   info_.use_velocity = attribute<bool>(module, model_path, "use_velocity");
   const auto classes = attribute<c10::List<std::string>>(module, model_path, "classes");
@@ -192,15 +208,18 @@ NmpClassifier::NmpClassifier(const std::string& model_path, ComputeDevice device
     throw ModelLoadError("model '" + model_path + "' fails on an empty graph: " + error.what());
   }
   log.log(LogLevel::kInfo, "loaded NMP model " + model_path + " (L = " +
-                               std::to_string(info_.iterations) + ") on " +
-                               deviceDescription());
+                               std::to_string(info_.iterations) + ") on " + deviceDescription());
 }
 
 NmpClassifier::~NmpClassifier() = default;
 
-bool NmpClassifier::onCuda() const { return runtime_->model.onCuda(); }
+bool NmpClassifier::onCuda() const {
+  return runtime_->model.onCuda();
+}
 
-std::string NmpClassifier::deviceDescription() const { return runtime_->model.deviceDescription(); }
+std::string NmpClassifier::deviceDescription() const {
+  return runtime_->model.deviceDescription();
+}
 
 std::vector<c10::IValue> NmpClassifier::Runtime::inputsOnCpu(const TrackingGraph& graph) const {
   std::vector<c10::IValue> inputs;
@@ -216,8 +235,10 @@ std::vector<c10::IValue> NmpClassifier::Runtime::inputsOnCuda(const TrackingGrap
   for (const InputArray& array : arrays) total += aligned(array.bytes());
   if (!host_staging_.defined() || static_cast<std::size_t>(host_staging_.numel()) < total) {
     const auto capacity = static_cast<std::int64_t>(std::max<std::size_t>(2 * total, 1 << 16));
-    host_staging_ = torch::empty({capacity}, torch::TensorOptions().dtype(torch::kUInt8).pinned_memory(true));
-    device_staging_ = torch::empty({capacity}, torch::TensorOptions().dtype(torch::kUInt8).device(model.device()));
+    host_staging_ =
+        torch::empty({capacity}, torch::TensorOptions().dtype(torch::kUInt8).pinned_memory(true));
+    device_staging_ = torch::empty(
+        {capacity}, torch::TensorOptions().dtype(torch::kUInt8).device(model.device()));
   }
   auto* host = host_staging_.data_ptr<std::uint8_t>();
   std::size_t offset = 0;
@@ -243,7 +264,8 @@ void NmpClassifier::classify(const TrackingGraph& graph, GraphScores& scores) {
   const auto [detection, detection_edge, track_edge] =
       checkedOutputs(runtime_->model.forward(runtime_->inputs(graph)), graph);
   // One copy back (one synchronisation) for all three score vectors.
-  const torch::Tensor all = torch::cat({detection, detection_edge, track_edge}).to(torch::kCPU, torch::kFloat32);
+  const torch::Tensor all =
+      torch::cat({detection, detection_edge, track_edge}).to(torch::kCPU, torch::kFloat32);
   const float* values = all.data_ptr<float>();
   scores.detection.assign(values, values + detection.numel());
   values += detection.numel();

@@ -1,11 +1,10 @@
 // ogr3mot_bev: bird's-eye views of a sequence file (detections, ground truth) and tracking
 // results (tracks with ids and trails): one PNG, a PNG per frame, or a video.
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
-
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "cli/command_line.h"
 #include "ogr3mot/bev_renderer.h"
@@ -69,29 +68,34 @@ Options parseOptions(int argc, char** argv) {
   return o;
 }
 
-BevFrame bevFrame(const Sequence& sequence, std::size_t k, const std::vector<Track>* tracks, bool ground_truth) {
+BevFrame bevFrame(const Sequence& sequence, std::size_t k, const std::vector<Track>* tracks,
+                  bool ground_truth) {
   const SequenceFrame& f = sequence.frames[k];
   BevFrame out;
   out.ego_position = f.frame.ego_pose.translation().head<2>();
   const Eigen::Matrix3d rotation = f.frame.ego_pose.rotation();
   out.ego_yaw = std::atan2(rotation(1, 0), rotation(0, 0));
-  for (const Detection& d : f.frame.detections) out.detections.push_back({d.box, d.object_class, 0});
+  for (const Detection& d : f.frame.detections)
+    out.detections.push_back({d.box, d.object_class, 0});
   if (tracks != nullptr) {
     for (const Track& t : *tracks) out.tracks.push_back({t.box, t.object_class, t.id});
   }
   if (ground_truth) {
-    for (const GroundTruthBox& g : f.ground_truth) out.ground_truth.push_back({g.box, g.object_class, 0});
+    for (const GroundTruthBox& g : f.ground_truth)
+      out.ground_truth.push_back({g.box, g.object_class, 0});
   }
   char caption[160];
-  std::snprintf(caption, sizeof caption, "%s  frame %zu/%zu  t = %.1f s", sequence.scene.c_str(), k + 1,
-                sequence.frames.size(), f.frame.timestamp - sequence.frames.front().frame.timestamp);
+  std::snprintf(caption, sizeof caption, "%s  frame %zu/%zu  t = %.1f s", sequence.scene.c_str(),
+                k + 1, sequence.frames.size(),
+                f.frame.timestamp - sequence.frames.front().frame.timestamp);
   out.caption = caption;
   return out;
 }
 
 double frameRate(const Sequence& sequence) {
   if (sequence.frames.size() < 2) return 2.0;
-  const double span = sequence.frames.back().frame.timestamp - sequence.frames.front().frame.timestamp;
+  const double span =
+      sequence.frames.back().frame.timestamp - sequence.frames.front().frame.timestamp;
   return span > 0.0 ? (sequence.frames.size() - 1) / span : 2.0;
 }
 
@@ -110,8 +114,10 @@ int main(int argc, char** argv) {
     BevRenderer renderer(style);
 
     const std::string extension = fs::path(options.output).extension().string();
-    const std::size_t last = options.frame < 0 ? sequence.frames.size() - 1 : static_cast<std::size_t>(options.frame);
-    if (last >= sequence.frames.size()) throw std::runtime_error("--frame beyond the sequence's frames");
+    const std::size_t last =
+        options.frame < 0 ? sequence.frames.size() - 1 : static_cast<std::size_t>(options.frame);
+    if (last >= sequence.frames.size())
+      throw std::runtime_error("--frame beyond the sequence's frames");
     cv::VideoWriter video;
     if (extension == ".mp4" || extension == ".avi") {
       const int fourcc = extension == ".mp4" ? cv::VideoWriter::fourcc('m', 'p', '4', 'v')

@@ -23,7 +23,8 @@ using namespace ogr3mot;
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: ogr3mot_track --config FILE --output FILE [options] INPUT...
+constexpr const char* kUsage =
+    R"(usage: ogr3mot_track --config FILE --output FILE [options] INPUT...
 
 Tracks every scene of the given sequence files (or folders of *.json sequence files) online and
 writes one nuScenes tracking results JSON with every sample of every scene.
@@ -242,7 +243,8 @@ int main(int argc, char** argv) {
     writer.close();
     printTiming(results, wall_s, options);
     std::cerr << "wrote " << writer.samplesWritten() << " samples to " << options.output;
-    if (writer.boxesDropped() > 0) std::cerr << " (" << writer.boxesDropped() << " boxes over the 500 limit)";
+    if (writer.boxesDropped() > 0)
+      std::cerr << " (" << writer.boxesDropped() << " boxes over the 500 limit)";
     std::cerr << '\n';
     if (failed > 0) {
       std::cerr << "ogr3mot_track: " << failed << " of " << files.size() << " scenes failed\n";

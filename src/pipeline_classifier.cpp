@@ -16,7 +16,8 @@ std::unique_ptr<Classifier> makePipelineClassifier(const PipelineConfig& config,
                                          config.tracker.graph.use_velocity, log);
 #else
   (void)log;
-  throw ConfigError("classifier 'nmp' needs libtorch, and this build has none (OGR3MOT_WITH_TORCH)");
+  throw ConfigError(
+      "classifier 'nmp' needs libtorch, and this build has none (OGR3MOT_WITH_TORCH)");
 #endif
 }
 

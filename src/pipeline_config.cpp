@@ -61,7 +61,8 @@ class Section {
     const auto found = choices.find(name);
     if (found == choices.end()) {
       std::string names;
-      for (const auto& choice : choices) names += (names.empty() ? "'" : ", '") + choice.first + "'";
+      for (const auto& choice : choices)
+        names += (names.empty() ? "'" : ", '") + choice.first + "'";
       fail(std::string("'") + key + "' must be one of " + names + ", not '" + name + "'");
     }
     value = found->second;
@@ -144,11 +145,13 @@ void loadKalmanNoise(const std::string& path, KalmanConfig& config) {
     section.readVector<kStateDim>("process_per_second", noise.process_per_second);
     section.readVector<kBoxMeasurementDim>("box_measurement", noise.box_measurement);
     section.readVector<2>("velocity_measurement", noise.velocity_measurement);
-    for (const auto& [key, values] : {std::pair<const char*, Eigen::VectorXd>{"initial", noise.initial},
-                                      {"process_per_second", noise.process_per_second},
-                                      {"box_measurement", noise.box_measurement},
-                                      {"velocity_measurement", noise.velocity_measurement}}) {
-      if (!values.allFinite() || (values.array() <= 0.0).any() || (values.array() > kMaxNoise).any()) {
+    for (const auto& [key, values] :
+         {std::pair<const char*, Eigen::VectorXd>{"initial", noise.initial},
+          {"process_per_second", noise.process_per_second},
+          {"box_measurement", noise.box_measurement},
+          {"velocity_measurement", noise.velocity_measurement}}) {
+      if (!values.allFinite() || (values.array() <= 0.0).any() ||
+          (values.array() > kMaxNoise).any()) {
         section.fail(std::string("'") + key + "' needs finite values in (0, 1e6]");
       }
     }
@@ -186,7 +189,8 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   validator.finish();
 
   Section budget = root.child("budget");
-  budget.readInRange<std::size_t>("max_detections_per_class", tracker.budget.max_detections_per_class, 1, 10000);
+  budget.readInRange<std::size_t>("max_detections_per_class",
+                                  tracker.budget.max_detections_per_class, 1, 10000);
   budget.readInRange<std::size_t>("max_edges_per_node", tracker.graph.max_edges_per_node, 1, 1024);
   budget.finish();
 
@@ -202,7 +206,8 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   updater.readInRange("birth_threshold", tracker.updater.birth_threshold, 0.0F, 1.0F);
   updater.read("output_preliminary", tracker.updater.output_preliminary);
   updater.readInRange("max_time_since_update", tracker.updater.max_time_since_update, 1e-3, 60.0);
-  updater.readInRange<std::size_t>("max_candidates_per_frame", tracker.updater.max_candidates_per_frame, 1, 8);
+  updater.readInRange<std::size_t>("max_candidates_per_frame",
+                                   tracker.updater.max_candidates_per_frame, 1, 8);
   updater.read("seed", tracker.updater.seed);
   updater.readChoice("matching",
                      std::map<std::string, Matching>{{"algorithm1", Matching::kAlgorithm1},
@@ -228,7 +233,7 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   Section classes = root.child("classes");
   classes.forEachClass([&](ObjectClass object_class, Section& section) {
     ClassGate& gate = tracker.graph.gates[classIndex(object_class)];
-    section.readInRange("max_speed", gate.max_speed, 0.0, 100.0);         // m/s
+    section.readInRange("max_speed", gate.max_speed, 0.0, 100.0);               // m/s
     section.readInRange("detection_margin", gate.detection_margin, 0.0, 50.0);  // m
     section.readInRange("track_edge_gate", gate.track_edge_gate, 0.0, 50.0);    // m
   });

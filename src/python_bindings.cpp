@@ -104,7 +104,8 @@ PYBIND11_MODULE(ogr3mot_py, m) {
   m.attr("DETECTION_CLASS_COLUMN") = kDetectionClassColumn;
   m.attr("TRACK_CLASS_COLUMN") = kTrackClassColumn;
   py::list classes;
-  for (const ObjectClass object_class : kAllObjectClasses) classes.append(std::string(className(object_class)));
+  for (const ObjectClass object_class : kAllObjectClasses)
+    classes.append(std::string(className(object_class)));
   m.attr("CLASSES") = classes;
   py::list inputs;
   for (const char* name : kModelInputNames) inputs.append(name);
@@ -113,8 +114,8 @@ PYBIND11_MODULE(ogr3mot_py, m) {
   py::class_<AugmentationConfig>(m, "Augmentation")
       .def(py::init([](double drop_detection, double position_noise, double end_object,
                        double drop_track, std::uint32_t seed, double drop_all_tracks) {
-             return AugmentationConfig{drop_detection, position_noise, end_object, drop_track,
-                                       drop_all_tracks, seed};
+             return AugmentationConfig{drop_detection, position_noise,  end_object,
+                                       drop_track,     drop_all_tracks, seed};
            }),
            py::arg("drop_detection") = 0.0, py::arg("position_noise") = 0.0,
            py::arg("end_object") = 0.0, py::arg("drop_track") = 0.0, py::arg("seed") = 0,

@@ -1,10 +1,9 @@
 #include "ogr3mot/sequence_io.h"
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <unordered_map>
 
@@ -158,8 +157,8 @@ Sequence readSequence(const std::string& path) {
     if (!detections.is_array()) frame_reader.fail("'detections' must be a list");
     frame.frame.detections.reserve(detections.size());
     for (std::size_t d = 0; d < detections.size(); ++d) {
-      const RecordReader reader(path, frame_reader.record() + ".detections[" + std::to_string(d) + "]",
-                                detections[d]);
+      const RecordReader reader(
+          path, frame_reader.record() + ".detections[" + std::to_string(d) + "]", detections[d]);
       Detection detection;
       detection.box = reader.box();
       detection.object_class = reader.objectClass("class");
@@ -169,7 +168,8 @@ Sequence readSequence(const std::string& path) {
         detection.velocity = reader.vector<2>("velocity");
         detection.has_velocity = true;
       }
-      if (reader.has("gt_instance")) detection.gt_instance_id = instanceId(reader.text("gt_instance"));
+      if (reader.has("gt_instance"))
+        detection.gt_instance_id = instanceId(reader.text("gt_instance"));
       frame.frame.detections.push_back(detection);
     }
     if (frame_reader.has("ground_truth")) {
@@ -219,20 +219,20 @@ void writeSequence(const Sequence& sequence, const std::string& path) {
       record["velocity"] = {box.velocity.x(), box.velocity.y()};
       truth.push_back(std::move(record));
     }
-    frames.push_back({{"sample_token", frame.sample_token},
-                      {"timestamp", frame.frame.timestamp},
-                      {"ego_pose",
-                       {{"translation", {t.x(), t.y(), t.z()}},
-                        {"rotation", {q.w(), q.x(), q.y(), q.z()}}}},
-                      {"detections", std::move(detections)},
-                      {"ground_truth", std::move(truth)}});
+    frames.push_back(
+        {{"sample_token", frame.sample_token},
+         {"timestamp", frame.frame.timestamp},
+         {"ego_pose",
+          {{"translation", {t.x(), t.y(), t.z()}}, {"rotation", {q.w(), q.x(), q.y(), q.z()}}}},
+         {"detections", std::move(detections)},
+         {"ground_truth", std::move(truth)}});
   }
-  const json root = {{"format", "ogr3mot-sequence"},
-                     {"version", kSequenceFormatVersion},
-                     {"scene", sequence.scene},
-                     {"detector",
-                      {{"name", sequence.detector}, {"has_velocity", sequence.detector_has_velocity}}},
-                     {"frames", std::move(frames)}};
+  const json root = {
+      {"format", "ogr3mot-sequence"},
+      {"version", kSequenceFormatVersion},
+      {"scene", sequence.scene},
+      {"detector", {{"name", sequence.detector}, {"has_velocity", sequence.detector_has_velocity}}},
+      {"frames", std::move(frames)}};
   std::ofstream out(path);
   if (!out) throw SequenceFormatError(path + ": cannot write the sequence file");
   out << root.dump();

@@ -1,9 +1,8 @@
 #include "ogr3mot/torch_model.h"
 
+#include <dlfcn.h>
 #include <torch/csrc/jit/passes/tensorexpr_fuser.h>
 #include <torch/cuda.h>
-
-#include <dlfcn.h>
 
 #include <fstream>
 #include <utility>
@@ -14,7 +13,9 @@
 
 namespace ogr3mot {
 
-bool TorchModel::cudaAvailable() { return torch::cuda::is_available(); }
+bool TorchModel::cudaAvailable() {
+  return torch::cuda::is_available();
+}
 
 namespace {
 
@@ -46,7 +47,8 @@ torch::jit::Module loadModule(const std::string& path, const torch::Device& devi
 // at run time, so any BLAS (or none) links.
 void useOneBlasThread() {
   using SetThreads = void (*)(int);
-  if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+  if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+    set(1);
 }
 
 }  // namespace

@@ -13,7 +13,8 @@ constexpr double kTimeEpsilon = 1e-6;
 // Index of the first node of every frame slot: nodes are ordered by slot, then detection index.
 std::vector<std::int64_t> slotStarts(const TrackingGraph& graph) {
   std::vector<std::int64_t> starts(static_cast<std::size_t>(graph.num_frames) + 1, 0);
-  for (const std::int64_t slot : graph.detection_frame) ++starts[static_cast<std::size_t>(slot) + 1];
+  for (const std::int64_t slot : graph.detection_frame)
+    ++starts[static_cast<std::size_t>(slot) + 1];
   std::partial_sum(starts.begin(), starts.end(), starts.begin());
   return starts;
 }
@@ -111,9 +112,9 @@ void TrackUpdater::assignDetections(const TrackingGraph& graph, const GraphScore
     TrackAssignment assignment{records_[t].id, {}, 0, false};
     if (config_.matching == Matching::kNaive) {
       // Candidates are in descending track-edge probability: the first newest-frame one wins.
-      const auto newest = std::find_if(candidates_.begin(), candidates_.end(), [&](const AssignmentCandidate& c) {
-        return c.frame_slot == newest_slot;
-      });
+      const auto newest =
+          std::find_if(candidates_.begin(), candidates_.end(),
+                       [&](const AssignmentCandidate& c) { return c.frame_slot == newest_slot; });
       if (newest != candidates_.end()) assignment.nodes = {newest->node};
     } else {
       const AssignmentChoice& choice = search_.select(candidates_, active_edges_, rng_);
@@ -132,8 +133,8 @@ void TrackUpdater::assignDetections(const TrackingGraph& graph, const GraphScore
   }
 }
 
-void TrackUpdater::updateTrack(std::size_t track, const Detection& detection, float classifier_score,
-                               const DetectionRef& ref, double now) {
+void TrackUpdater::updateTrack(std::size_t track, const Detection& detection,
+                               float classifier_score, const DetectionRef& ref, double now) {
   bank_.update(track, detection);
   TrackRecord& record = records_[track];
   ++record.hits;
@@ -145,7 +146,8 @@ void TrackUpdater::updateTrack(std::size_t track, const Detection& detection, fl
 }
 
 void TrackUpdater::assignByDetectionEdges(const TrackingGraph& graph, const GraphScores& scores,
-                                          const FrameWindow& window, const std::vector<std::size_t>& order) {
+                                          const FrameWindow& window,
+                                          const std::vector<std::size_t>& order) {
   const double now = window.newest().timestamp;
   const std::vector<std::int64_t> starts = slotStarts(graph);
   const auto newest_slot = static_cast<std::size_t>(graph.num_frames - 1);
@@ -173,7 +175,8 @@ void TrackUpdater::assignByDetectionEdges(const TrackingGraph& graph, const Grap
       const auto first = std::lower_bound(newest_partners_.begin(), newest_partners_.end(),
                                           std::make_pair(earlier, std::int64_t{-1}));
       for (auto edge = first; edge != newest_partners_.end() && edge->first == earlier; ++edge) {
-        const auto vote = std::find_if(votes.begin(), votes.end(), [&](const auto& v) { return v.first == edge->second; });
+        const auto vote = std::find_if(votes.begin(), votes.end(),
+                                       [&](const auto& v) { return v.first == edge->second; });
         if (vote == votes.end()) {
           votes.emplace_back(edge->second, 1);
         } else {
@@ -190,8 +193,9 @@ void TrackUpdater::assignByDetectionEdges(const TrackingGraph& graph, const Grap
       if (used_[n] || scores.detection[n] < config_.node_threshold) continue;
       const bool tie = best >= 0 && quality == best_quality;
       const double score = graph.detection_score[n];
-      if (quality > best_quality || (tie && (score > graph.detection_score[best] ||
-                                             (score == graph.detection_score[best] && node < best)))) {
+      if (quality > best_quality ||
+          (tie && (score > graph.detection_score[best] ||
+                   (score == graph.detection_score[best] && node < best)))) {
         best = node;
         best_quality = quality;
       }
@@ -225,7 +229,8 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
   // detection of the newest frame.
   if (graph.num_frames >= 2) {
     const std::int64_t previous_slot = newest_slot - 1;
-    const std::int64_t previous_sequence = window.at(static_cast<std::size_t>(previous_slot)).sequence;
+    const std::int64_t previous_sequence =
+        window.at(static_cast<std::size_t>(previous_slot)).sequence;
     std::vector<std::int64_t> preliminary_nodes;
     std::vector<std::uint32_t> reserved_id(graph.numDetections(), 0);
     for (std::size_t p = 0; p < preliminary_.size(); ++p) {
@@ -234,7 +239,8 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
       const std::int64_t node = starts[static_cast<std::size_t>(previous_slot)] + ref.index;
       if (used_[static_cast<std::size_t>(node)]) continue;
       preliminary_nodes.push_back(node);
-      if (!preliminary_ids_.empty()) reserved_id[static_cast<std::size_t>(node)] = preliminary_ids_[p];
+      if (!preliminary_ids_.empty())
+        reserved_id[static_cast<std::size_t>(node)] = preliminary_ids_[p];
     }
     // Stronger preliminaries choose first; each newest detection confirms at most one.
     std::stable_sort(preliminary_nodes.begin(), preliminary_nodes.end(),
@@ -257,7 +263,8 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
       std::int64_t best = -1;
       for (const std::int64_t partner : partners[r]) {
         if (!is_free_active_newest(partner)) continue;
-        if (best < 0 || graph.detection_score[partner] > graph.detection_score[best]) best = partner;
+        if (best < 0 || graph.detection_score[partner] > graph.detection_score[best])
+          best = partner;
       }
       if (best < 0) continue;
       used_[static_cast<std::size_t>(best)] = true;
@@ -294,7 +301,8 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
 
 void TrackUpdater::appendPreliminary(const FrameWindow& window, std::vector<Track>& out) const {
   for (std::size_t p = 0; p < preliminary_ids_.size(); ++p) {
-    const Detection& detection = window.detection(preliminary_[p].frame_sequence, preliminary_[p].index);
+    const Detection& detection =
+        window.detection(preliminary_[p].frame_sequence, preliminary_[p].index);
     Track track;
     track.id = preliminary_ids_[p];
     track.box = detection.box;
@@ -368,7 +376,8 @@ void TrackUpdater::recordPosteriors(const FrameWindow& window) {
     std::vector<DetectionRef>& matched = records_[i].matched;
     matched.erase(std::remove_if(matched.begin(), matched.end(),
                                  [&](const DetectionRef& ref) {
-                                   return ref.frame_sequence + static_cast<std::int64_t>(keep) <= sequence;
+                                   return ref.frame_sequence + static_cast<std::int64_t>(keep) <=
+                                          sequence;
                                  }),
                   matched.end());
   }
@@ -388,8 +397,9 @@ Track TrackUpdater::snapshot(std::size_t index, double now) const {
   const double hits = std::max<double>(1.0, record.hits);
   const double detection_mean = record.detection_score_sum / hits;
   const double classifier_mean = record.classifier_score_sum / hits;
-  track.tracking_score = trackScore(detection_mean, classifier_mean) *
-                         std::max(0.0, 1.0 - track.time_since_update / config_.max_time_since_update);
+  track.tracking_score =
+      trackScore(detection_mean, classifier_mean) *
+      std::max(0.0, 1.0 - track.time_since_update / config_.max_time_since_update);
   track.position_covariance = state.covariance.block<3, 3>(kX, kX);
   track.velocity_covariance = state.covariance.block<3, 3>(kVx, kVx);
   return track;

@@ -89,8 +89,9 @@ FrameOutcome Tracker::step(const Frame& frame) {
   classifier_->classify(graph_, scores_);
   const std::size_t invalid = scores_.replaceInvalid();
   if (invalid > 0 && counters_.invalid_scores == 0) {
-    log_.log(LogLevel::kError, "the classifier gave scores that are not probabilities (NaN, inf or "
-                               "outside [0, 1]): they count as inactive (counted as invalid scores)");
+    log_.log(LogLevel::kError,
+             "the classifier gave scores that are not probabilities (NaN, inf or "
+             "outside [0, 1]): they count as inactive (counted as invalid scores)");
   }
   counters_.invalid_scores += invalid;
   times_.classify += secondsSince(classify_start);

@@ -1,8 +1,7 @@
 #include "ogr3mot/tracking_results_reader.h"
 
-#include <nlohmann/json.hpp>
-
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 namespace ogr3mot {
 
@@ -16,7 +15,8 @@ class TrackIds {
     const std::size_t cut = tracking_id.rfind('_');
     const std::string tail = cut == std::string::npos ? tracking_id : tracking_id.substr(cut + 1);
     std::uint32_t id = next_++;
-    if (!tail.empty() && tail.find_first_not_of("0123456789") == std::string::npos && tail.size() < 10) {
+    if (!tail.empty() && tail.find_first_not_of("0123456789") == std::string::npos &&
+        tail.size() < 10) {
       id = static_cast<std::uint32_t>(std::stoul(tail));
     }
     return ids_[tracking_id] = id;
@@ -57,7 +57,8 @@ std::unordered_map<std::string, std::vector<Track>> readTrackingResults(const st
         track.id = ids.of(b.at("tracking_id").get<std::string>());
         const std::string name = b.at("tracking_name").get<std::string>();
         const std::optional<ObjectClass> object_class = classFromName(name);
-        if (!object_class) throw TrackingResultsError(path + ": sample " + token + ": unknown class '" + name + "'");
+        if (!object_class)
+          throw TrackingResultsError(path + ": sample " + token + ": unknown class '" + name + "'");
         track.object_class = *object_class;
         track.tracking_score = b.value("tracking_score", 0.0);
         tracks.push_back(track);

@@ -1,9 +1,8 @@
 #include "ogr3mot/tracking_results_writer.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 namespace ogr3mot {
@@ -23,7 +22,8 @@ TrackingResultsWriter::~TrackingResultsWriter() {
 void TrackingResultsWriter::addSample(const std::string& sample_token, const std::string& scene,
                                       const std::vector<Track>& tracks) {
   if (!tokens_.insert(sample_token).second) {
-    throw std::runtime_error(path_ + ": sample " + sample_token + " given twice (scene " + scene + ")");
+    throw std::runtime_error(path_ + ": sample " + sample_token + " given twice (scene " + scene +
+                             ")");
   }
   std::vector<const Track*> ranked;
   ranked.reserve(tracks.size());

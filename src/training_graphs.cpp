@@ -81,7 +81,8 @@ Frame TrainingGraphGenerator::augmentedFrame(const SequenceFrame& frame,
 void TrainingGraphGenerator::dropTracks(LabelledGraph& sample) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   // Drawn only when enabled, so configs without it keep their random sequence (and graphs).
-  const bool drop_all = augmentation_.drop_all_tracks > 0.0 && unit(rng_) < augmentation_.drop_all_tracks;
+  const bool drop_all =
+      augmentation_.drop_all_tracks > 0.0 && unit(rng_) < augmentation_.drop_all_tracks;
   if (augmentation_.drop_track <= 0.0 && !drop_all) return;
   for (std::size_t track = sample.graph.track_ids.size(); track-- > 0;) {
     if (drop_all || unit(rng_) < augmentation_.drop_track) removeTrack(sample, track);

@@ -53,7 +53,7 @@ class AssignmentSearch {
   const std::vector<AssignmentCandidate>* candidates_ = nullptr;
   std::vector<std::size_t> group_start_;  // candidates of one slot are [start[g], start[g + 1])
   std::vector<std::int64_t> chosen_;
-  std::vector<std::int64_t> best_;        // tied best assignments, each best_size_ long
+  std::vector<std::int64_t> best_;  // tied best assignments, each best_size_ long
   int best_quality_ = -1;
   std::size_t best_size_ = 0;
   double best_score_sum_ = 0.0;

@@ -1,14 +1,12 @@
 #pragma once
 
-#include <opencv2/core.hpp>
-
+#include <Eigen/Core>
 #include <cstdint>
 #include <deque>
+#include <opencv2/core.hpp>
 #include <string>
 #include <unordered_map>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ogr3mot/box.h"
 #include "ogr3mot/object_class.h"
@@ -32,7 +30,7 @@ struct BevBox {
 // Everything of one frame the view shows.
 struct BevFrame {
   Eigen::Vector2d ego_position = Eigen::Vector2d::Zero();  // world xy; the view's centre
-  double ego_yaw = 0.0;                                     // the view turns with the ego: heading up
+  double ego_yaw = 0.0;  // the view turns with the ego: heading up
   std::vector<BevBox> detections;
   std::vector<BevBox> tracks;
   std::vector<BevBox> ground_truth;  // empty when unknown

@@ -13,14 +13,14 @@ namespace ogr3mot {
 
 // Why a detection was not given to the tracker.
 enum class RejectReason : std::uint8_t {
-  kNonFinite = 0,        // NaN or inf in position, size, yaw, velocity or score
-  kNonPositiveSize = 1,  // width, length or height <= 0
-  kScoreOutOfRange = 2,  // score outside [0, 1]
-  kBelowMinScore = 3,    // valid, but below the configured minimum score
-  kUnknownClass = 4,     // label is not a tracked class (counted where labels are parsed)
+  kNonFinite = 0,            // NaN or inf in position, size, yaw, velocity or score
+  kNonPositiveSize = 1,      // width, length or height <= 0
+  kScoreOutOfRange = 2,      // score outside [0, 1]
+  kBelowMinScore = 3,        // valid, but below the configured minimum score
+  kUnknownClass = 4,         // label is not a tracked class (counted where labels are parsed)
   kCrossClassDuplicate = 5,  // the same object also detected as another, higher-scored class
-  kOutOfBounds = 6,  // finite but implausible: too far from the ego, too large or too fast
-  kOverBudget = 7,   // beyond the per-frame budget of its class, lowest scores first (FrameBudget)
+  kOutOfBounds = 6,          // finite but implausible: too far from the ego, too large or too fast
+  kOverBudget = 7,  // beyond the per-frame budget of its class, lowest scores first (FrameBudget)
 };
 
 inline constexpr std::size_t kNumRejectReasons = 8;

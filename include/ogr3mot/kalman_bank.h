@@ -10,14 +10,24 @@
 
 namespace ogr3mot {
 
-inline constexpr int kStateDim = 11;        // x y z yaw l w h vx vy vz yaw_rate
+inline constexpr int kStateDim = 11;          // x y z yaw l w h vx vy vz yaw_rate
 inline constexpr int kBoxMeasurementDim = 7;  // x y z yaw l w h
 using StateVector = Eigen::Matrix<double, kStateDim, 1>;
 using StateMatrix = Eigen::Matrix<double, kStateDim, kStateDim>;
 
 // Indices into StateVector.
 enum StateIndex : int {
-  kX = 0, kY, kZ, kYaw, kLength, kWidth, kHeight, kVx, kVy, kVz, kYawRate,
+  kX = 0,
+  kY,
+  kZ,
+  kYaw,
+  kLength,
+  kWidth,
+  kHeight,
+  kVx,
+  kVy,
+  kVz,
+  kYawRate,
 };
 
 // Noise of one class, all as diagonal variances. Process noise is per second of prediction (the

@@ -132,8 +132,9 @@ class TrackUpdater {
   std::vector<ActiveTrackEdge> track_edges_;  // most probable first within a track
   std::vector<std::size_t> track_order_;      // Algorithm 1's order of the tracks
   std::vector<std::size_t> candidates_per_slot_;
-  std::vector<std::pair<std::int64_t, std::int64_t>> newest_partners_;  // MPN: (source, newest target)
-  std::vector<std::pair<std::int64_t, int>> mpn_votes_;                  // MPN: (newest node, edges)
+  std::vector<std::pair<std::int64_t, std::int64_t>>
+      newest_partners_;                                  // MPN: (source, newest target)
+  std::vector<std::pair<std::int64_t, int>> mpn_votes_;  // MPN: (newest node, edges)
   std::size_t last_terminated_ = 0;
   std::size_t last_initialised_ = 0;
 };

@@ -53,12 +53,13 @@ struct TrackerCounters {
   std::uint64_t frames_tracked = 0;
   std::uint64_t frames_rejected_out_of_order = 0;
   std::uint64_t resets = 0;
-  std::uint64_t invalid_scores = 0;  // classifier outputs that were not probabilities (set to 0)
+  std::uint64_t invalid_scores = 0;     // classifier outputs that were not probabilities (set to 0)
   std::uint64_t edges_over_budget = 0;  // edges cut by graph.max_edges_per_node
-  RejectionCounter detections;  // detections dropped by the validator, by reason
+  RejectionCounter detections;          // detections dropped by the validator, by reason
 };
 
-// One online tracking step per frame (docs/architecture.md): predict, window, graph, classify, update.
+// One online tracking step per frame (docs/architecture.md): predict, window, graph, classify,
+// update.
 class Tracker {
  public:
   Tracker(TrackerConfig config, std::unique_ptr<Classifier> classifier, LogSink& log);

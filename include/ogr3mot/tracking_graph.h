@@ -58,21 +58,21 @@ struct DetectionRef {
 // The graph of Sec. 3.1 as flat arrays that a model reads without conversion: features row-major
 // (float32), index arrays int64. Frame slots run 0..T-1, oldest to newest.
 struct TrackingGraph {
-  int num_frames = 0;                           // T of this graph (fewer at the stream's start)
+  int num_frames = 0;  // T of this graph (fewer at the stream's start)
 
   // Detection nodes.
-  std::vector<float> detection_features;        // N_D x kDetectionFeatureDim
-  std::vector<std::int64_t> detection_frame;    // N_D, frame slot
-  std::vector<DetectionRef> detection_refs;     // N_D
-  std::vector<double> detection_score;          // N_D, raw detector score (tie-breaks)
-  std::vector<std::int64_t> detection_gt;       // N_D, ground-truth id or -1
+  std::vector<float> detection_features;      // N_D x kDetectionFeatureDim
+  std::vector<std::int64_t> detection_frame;  // N_D, frame slot
+  std::vector<DetectionRef> detection_refs;   // N_D
+  std::vector<double> detection_score;        // N_D, raw detector score (tie-breaks)
+  std::vector<std::int64_t> detection_gt;     // N_D, ground-truth id or -1
 
   // Track nodes: one per track per frame slot from the track's birth on.
-  std::vector<float> track_features;            // N_T x kTrackFeatureDim
-  std::vector<std::int64_t> track_node_track;   // N_T, index into track_ids
-  std::vector<std::int64_t> track_node_frame;   // N_T, frame slot
-  std::vector<std::uint32_t> track_ids;         // tracks in the graph
-  std::vector<std::int64_t> track_gt;           // per track, ground-truth id or -1
+  std::vector<float> track_features;           // N_T x kTrackFeatureDim
+  std::vector<std::int64_t> track_node_track;  // N_T, index into track_ids
+  std::vector<std::int64_t> track_node_frame;  // N_T, frame slot
+  std::vector<std::uint32_t> track_ids;        // tracks in the graph
+  std::vector<std::int64_t> track_gt;          // per track, ground-truth id or -1
 
   // Detection edges, source is the earlier detection.
   std::vector<std::int64_t> detection_edge_source;  // E_DD

@@ -13,12 +13,12 @@ namespace ogr3mot {
 
 // The paper's four augmentations (Sec. 3.3 "Data augmentation"), all seeded.
 struct AugmentationConfig {
-  double drop_detection = 0.0;  // probability that a detection is removed (missed detections)
-  double position_noise = 0.0;  // m, standard deviation of noise on detection x and y
-  double end_object = 0.0;      // probability that an object's detections stop at a random time
-                                // (all detections of a track removed: termination)
-  double drop_track = 0.0;      // probability that a track is left out of a graph while its
-                                // detections stay (initialisation)
+  double drop_detection = 0.0;   // probability that a detection is removed (missed detections)
+  double position_noise = 0.0;   // m, standard deviation of noise on detection x and y
+  double end_object = 0.0;       // probability that an object's detections stop at a random time
+                                 // (all detections of a track removed: termination)
+  double drop_track = 0.0;       // probability that a track is left out of a graph while its
+                                 // detections stay (initialisation)
   double drop_all_tracks = 0.0;  // probability that a graph loses every track (as at a sequence
                                  // start: many true detections without a track edge)
   std::uint32_t seed = 0;

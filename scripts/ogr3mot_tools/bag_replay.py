@@ -196,7 +196,8 @@ def summary(replay: Replay, mot: ClearMot) -> str:
              f"{'MOTA':<24}{mot.mota:.3f}  (matches {mot.matches}, misses {mot.misses}, "
              f"false positives {mot.false_positives}, ground truth {mot.ground_truth}, within {SCORED_RANGE_M:.0f} m)",
              f"{'ID switches':<24}{mot.id_switches}",
-             f"{'answer latency (ms)':<24}median {1000 * latencies[len(latencies) // 2]:.1f}, max {1000 * latencies[-1]:.1f}"]
+             f"{'answer latency (ms)':<24}median {1000 * latencies[len(latencies) // 2]:.1f}, "
+             f"max {1000 * latencies[-1]:.1f}"]
     for key in ("graph build (ms, mean)", "classify (ms, mean)", "update (ms, mean)", "active tracks"):
         if key in replay.diagnostics:
             lines.append(f"{key:<24}{replay.diagnostics[key]}")

@@ -100,14 +100,15 @@ def write_nuscenes_dataset(dataroot: str | Path, version: str, sequences: Iterab
         _link(sample_datas)
         tables["sample"] += samples
         tables["sample_data"] += sample_datas
-        for instance, annotations in annotations_of_instance.items():
-            _link(annotations)
-            tables["sample_annotation"] += annotations
+        for instance, instance_annotations in annotations_of_instance.items():
+            _link(instance_annotations)
+            tables["sample_annotation"] += instance_annotations
             tables["instance"].append({
                 "token": instance,
                 "category_token": category_token[CATEGORY_OF_CLASS[class_of_instance[instance]]],
-                "nbr_annotations": len(annotations), "first_annotation_token": annotations[0]["token"],
-                "last_annotation_token": annotations[-1]["token"]})
+                "nbr_annotations": len(instance_annotations),
+                "first_annotation_token": instance_annotations[0]["token"],
+                "last_annotation_token": instance_annotations[-1]["token"]})
         tables["scene"].append({
             "token": f"scene-{sequence.scene}", "name": sequence.scene, "description": "",
             "log_token": log_token, "nbr_samples": len(samples),

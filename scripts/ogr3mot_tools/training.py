@@ -136,7 +136,8 @@ HEADS = ("detection", "detection_edge", "track_edge")
 
 
 @torch.no_grad()
-def head_metrics(model: NmpNetwork, graphs: Sequence[Graph], batch_size: int, device: str) -> Dict[str, Dict[str, float]]:
+def head_metrics(model: NmpNetwork, graphs: Sequence[Graph], batch_size: int,
+                 device: str) -> Dict[str, Dict[str, float]]:
     """Accuracy, precision and recall of each head at 0.5 over the graphs."""
     counts = {head: [0, 0, 0, 0] for head in HEADS}  # tp, fp, fn, tn
     model.eval()

@@ -18,9 +18,11 @@ namespace {
 using ogr3mot::GraphScores;
 using ogr3mot::TrackingGraph;
 
-std::vector<torch::Tensor> tensors(const c10::Dict<c10::IValue, c10::IValue>& dict, const std::string& key) {
+std::vector<torch::Tensor> tensors(const c10::Dict<c10::IValue, c10::IValue>& dict,
+                                   const std::string& key) {
   std::vector<torch::Tensor> out;
-  for (const c10::IValue& value : dict.at(key).toListRef()) out.push_back(value.toTensor().contiguous());
+  for (const c10::IValue& value : dict.at(key).toListRef())
+    out.push_back(value.toTensor().contiguous());
   return out;
 }
 
@@ -44,7 +46,9 @@ double medianMs(ogr3mot::NmpClassifier& classifier, const std::vector<TrackingGr
   for (const TrackingGraph& graph : graphs) {
     const auto start = std::chrono::steady_clock::now();
     classifier.classify(graph, scores);  // ends with the copy of the scores to the host
-    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    times.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count());
   }
   std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
   return times[times.size() / 2];
@@ -58,11 +62,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::ifstream file(argv[2], std::ios::binary);
-  const std::vector<char> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(file)),
+                                std::istreambuf_iterator<char>());
   const auto dict = torch::pickle_load(bytes).toGenericDict();
-  const std::vector<std::string> inputs = {"detection_features", "track_features", "detection_edge_features",
-                                           "track_edge_features", "detection_edge_source", "detection_edge_target",
-                                           "track_edge_track_node", "track_edge_detection"};
+  const std::vector<std::string> inputs = {"detection_features",      "track_features",
+                                           "detection_edge_features", "track_edge_features",
+                                           "detection_edge_source",   "detection_edge_target",
+                                           "track_edge_track_node",   "track_edge_detection"};
   std::vector<std::vector<torch::Tensor>> columns;
   for (const std::string& name : inputs) columns.push_back(tensors(dict, name));
   std::vector<TrackingGraph> graphs(columns[0].size());
@@ -91,19 +97,20 @@ int main(int argc, char** argv) {
         const std::vector<torch::Tensor> expected = tensors(dict, reference + "/" + head);
         for (std::size_t g = 0; g < graphs.size(); ++g) {
           const GraphScores scores = classifier.classify(graphs[g]);
-          const std::vector<float>& got =
-              head == "detection" ? scores.detection : head == "detection_edge" ? scores.detection_edge
-                                                                                : scores.track_edge;
+          const std::vector<float>& got = head == "detection"        ? scores.detection
+                                          : head == "detection_edge" ? scores.detection_edge
+                                                                     : scores.track_edge;
           worst = std::max(worst, maxDifference(got, expected[g]));
         }
       }
       std::cout << "C++ NmpClassifier on " << classifier.deviceDescription() << " vs Python on "
-                << reference << ": max |diff| = " << worst << " over " << graphs.size() << " graphs\n";
+                << reference << ": max |diff| = " << worst << " over " << graphs.size()
+                << " graphs\n";
       if (reference == (cuda ? std::string("cuda") : std::string("cpu"))) ok = ok && worst <= 1e-5;
     }
     medianMs(classifier, graphs);  // warm-up pass
-    std::cout << "C++ NmpClassifier on " << classifier.deviceDescription()
-              << ": median " << medianMs(classifier, graphs) << " ms per graph (copy in, forward, scores back)\n";
+    std::cout << "C++ NmpClassifier on " << classifier.deviceDescription() << ": median "
+              << medianMs(classifier, graphs) << " ms per graph (copy in, forward, scores back)\n";
     if (device == ogr3mot::ComputeDevice::kCuda) ok = ok && cuda;
   }
   return ok ? 0 : 1;

@@ -19,7 +19,9 @@ int main(int argc, char** argv) {
   const torch::Tensor segment = torch::randint(0, 300, {5000}, torch::kLong);
   const torch::Tensor on_cpu = cpu.forward({values, segment, int64_t{300}}).toTensor();
   const torch::Tensor on_gpu =
-      gpu.forward({values.to(gpu.device()), segment.to(gpu.device()), int64_t{300}}).toTensor().cpu();
+      gpu.forward({values.to(gpu.device()), segment.to(gpu.device()), int64_t{300}})
+          .toTensor()
+          .cpu();
   const double max_difference = (on_cpu - on_gpu).abs().max().item<double>();
   std::cout << "max |cpu - cuda| = " << max_difference << "\n";
   return gpu.onCuda() && max_difference < 1e-4 ? 0 : 1;

@@ -11,11 +11,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const ogr3mot::PipelineConfig config = ogr3mot::loadPipelineConfig(path);
     const ogr3mot::TrackerConfig& tracker = config.tracker;
-    const bool in_range = tracker.window_frames >= 1 && tracker.window_frames <= 12 &&
-                          tracker.updater.max_candidates_per_frame >= 1 &&
-                          tracker.updater.max_candidates_per_frame <= 8 &&
-                          tracker.updater.node_threshold >= 0.0F && tracker.updater.node_threshold <= 1.0F &&
-                          tracker.updater.edge_threshold >= 0.0F && tracker.updater.edge_threshold <= 1.0F;
+    const bool in_range =
+        tracker.window_frames >= 1 && tracker.window_frames <= 12 &&
+        tracker.updater.max_candidates_per_frame >= 1 &&
+        tracker.updater.max_candidates_per_frame <= 8 && tracker.updater.node_threshold >= 0.0F &&
+        tracker.updater.node_threshold <= 1.0F && tracker.updater.edge_threshold >= 0.0F &&
+        tracker.updater.edge_threshold <= 1.0F;
     if (!in_range) __builtin_trap();
   } catch (const ogr3mot::ConfigError&) {
   }

@@ -98,7 +98,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ++frames;
     std::set<std::uint32_t> ids;
     for (const ogr3mot::Track& track : tracker.tracks()) {
-      if (!ids.insert(track.id).second || !finite(track.box) || !std::isfinite(track.tracking_score)) {
+      if (!ids.insert(track.id).second || !finite(track.box) ||
+          !std::isfinite(track.tracking_score)) {
         __builtin_trap();
       }
     }

@@ -48,10 +48,13 @@ def broken(tmp_path, scene, mutate) -> str:
 
 @pytest.mark.parametrize("mutate, message", [
     (lambda d: d["frames"][2]["detections"][1].pop("score"), "frames[2].detections[1]: missing field 'score'"),
-    (lambda d: d["frames"][0]["detections"][0].update(**{"class": "Car"}), "frames[0].detections[0]: unknown class 'Car'"),
-    (lambda d: d["frames"][1]["detections"][0].update(size=[1.0, -2.0, 1.0]), "frames[1].detections[0]: 'size' must be positive"),
+    (lambda d: d["frames"][0]["detections"][0].update(**{"class": "Car"}),
+     "frames[0].detections[0]: unknown class 'Car'"),
+    (lambda d: d["frames"][1]["detections"][0].update(size=[1.0, -2.0, 1.0]),
+     "frames[1].detections[0]: 'size' must be positive"),
     (lambda d: d["frames"][3].update(timestamp=0.0), "frames[3]: timestamps must increase"),
-    (lambda d: d["frames"][4]["ground_truth"][2].update(translation=[1.0, 2.0]), "frames[4].ground_truth[2]: 'translation' must be a list of 3 numbers"),
+    (lambda d: d["frames"][4]["ground_truth"][2].update(translation=[1.0, 2.0]),
+     "frames[4].ground_truth[2]: 'translation' must be a list of 3 numbers"),
     (lambda d: d.update(version=7), "top level: unsupported 'version'"),
     (lambda d: d["frames"][3].update(sample_token=d["frames"][2]["sample_token"]),
      "frames[3]: sample_token 'scene-a-000002' appears twice"),

@@ -155,7 +155,8 @@ def test_drop_all_tracks_leaves_graphs_without_tracks_and_drivers_alternate(scen
     assert [len(g["track_gt"]) for g in a] == [len(g["track_gt"]) for g in b]
     mixed = recipe_arguments(scenes, "--driver", "oracle,heuristic", "--no-augmentation")
     files = sorted(scenes.glob("*.json"))[:2]
-    by_file = [ogr3mot_py.generate_graphs(str(f), str(CONFIG), driver=d) for f, d in zip(files, ("oracle", "heuristic"))]
+    by_file = [ogr3mot_py.generate_graphs(str(f), str(CONFIG), driver=d)
+               for f, d in zip(files, ("oracle", "heuristic"))]
     graphs = epoch_graphs(files, mixed, 0)
     expected = [g for graphs_of_file in by_file for g in graphs_of_file]
     assert [len(g["track_gt"]) for g in graphs] == [len(g["track_gt"]) for g in expected]

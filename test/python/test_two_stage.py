@@ -17,8 +17,8 @@ SCORE = {"A": 0.91, "B": 0.92, "C": 0.93, "ghost": 0.94}
 
 
 def car(x: float, y: float, who: str) -> Detection:
-    return Detection(Box((x, y, 0.0), (1.8, 4.5, 1.6), 0.0), "car", SCORE[who], velocity=(4.0 if who in "AB" else 0.0, 0.0),
-                     gt_instance=None if who == "ghost" else who)
+    return Detection(Box((x, y, 0.0), (1.8, 4.5, 1.6), 0.0), "car", SCORE[who],
+                     velocity=(4.0 if who in "AB" else 0.0, 0.0), gt_instance=None if who == "ghost" else who)
 
 
 def scene() -> Sequence:

@@ -102,9 +102,11 @@ class Soak(unittest.TestCase):
         dropped = int(final["messages dropped"])
         by_reason = sum(int(v) for key, v in final.items() if key.startswith("dropped: "))
         growth = int(final["heap in use (bytes)"]) - heap_at_check
+        reasons = {k: v for k, v in final.items() if k.startswith("dropped: ")}
+        resets = final.get("tracker resets (time jumped back)")
         rospy.loginfo(f"soak: {frames} frames, received {received}, published {published}, dropped {dropped} "
-                      f"({ {k: v for k, v in final.items() if k.startswith('dropped: ')} }), heap {heap_at_check} -> "
-                      f"{final['heap in use (bytes)']} bytes (growth {growth}), resets {final.get('tracker resets (time jumped back)')}")
+                      f"({reasons}), heap {heap_at_check} -> {final['heap in use (bytes)']} bytes "
+                      f"(growth {growth}), resets {resets}")
         self.assertEqual(received, frames)
         self.assertEqual(received, published + dropped)
         self.assertEqual(dropped, by_reason)

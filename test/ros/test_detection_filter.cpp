@@ -53,8 +53,8 @@ TEST(DetectionFilterNodelet, ExternalManagerDropsBadDetectionsAndKeepsGoodOnes) 
   ros::Subscriber sub =
       nh.subscribe("/filtered_detections", 10, &LastMessage::onMessage, &received);
   ros::Publisher pub = nh.advertise<ogr3mot::Detection3DArray>("/raw_detections", 10);
-  ASSERT_TRUE(waitFor([&] { return pub.getNumSubscribers() > 0 && sub.getNumPublishers() > 0; },
-                      30.0));
+  ASSERT_TRUE(
+      waitFor([&] { return pub.getNumSubscribers() > 0 && sub.getNumPublishers() > 0; }, 30.0));
 
   auto message = boost::make_shared<ogr3mot::Detection3DArray>();
   message->header.stamp = ros::Time(12.5);
@@ -86,8 +86,8 @@ TEST(DetectionFilterNodelet, InProcessCleanArrayIsForwardedWithoutACopy) {
   LastMessage received;
   ros::Subscriber sub = nh.subscribe("/zc_out", 10, &LastMessage::onMessage, &received);
   ros::Publisher pub = nh.advertise<ogr3mot::Detection3DArray>("/zc_in", 10);
-  ASSERT_TRUE(waitFor([&] { return pub.getNumSubscribers() > 0 && sub.getNumPublishers() > 0; },
-                      30.0));
+  ASSERT_TRUE(
+      waitFor([&] { return pub.getNumSubscribers() > 0 && sub.getNumPublishers() > 0; }, 30.0));
 
   auto message = boost::make_shared<ogr3mot::Detection3DArray>();
   message->detections.push_back(detection("bus", 20.0, 0.8));

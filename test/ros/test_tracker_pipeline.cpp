@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "ogr3mot/Detection3DArray.h"
-#include "ros_test_support.h"
 #include "ogr3mot/Track3DArray.h"
+#include "ros_test_support.h"
 
 namespace {
 
@@ -68,17 +68,18 @@ class Pipeline : public ::testing::Test {
     tracks_sub_ = nh_.subscribe("/tracks", 50, &Inbox<ogr3mot::Track3DArray>::onMessage, &tracks_);
     markers_sub_ = nh_.subscribe("/track_markers", 50,
                                  &Inbox<visualization_msgs::MarkerArray>::onMessage, &markers_);
-    diagnostics_sub_ = nh_.subscribe("/diagnostics", 50,
-                                     &Inbox<diagnostic_msgs::DiagnosticArray>::onMessage,
-                                     &diagnostics_);
+    diagnostics_sub_ = nh_.subscribe(
+        "/diagnostics", 50, &Inbox<diagnostic_msgs::DiagnosticArray>::onMessage, &diagnostics_);
     // /tf published by hand, not by a TransformBroadcaster, so the test can wait until the
     // tracker's tf listener is connected: a transform sent before that is lost, and the
     // detections stamped with it wait for it in vain.
     tf_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", 100);
-    ASSERT_TRUE(waitFor([&] { return detections_.getNumSubscribers() > 0 &&
-                                     tf_.getNumSubscribers() > 0 &&
-                                     tracks_sub_.getNumPublishers() > 0 &&
-                                     markers_sub_.getNumPublishers() > 0; }, 30.0));
+    ASSERT_TRUE(waitFor(
+        [&] {
+          return detections_.getNumSubscribers() > 0 && tf_.getNumSubscribers() > 0 &&
+                 tracks_sub_.getNumPublishers() > 0 && markers_sub_.getNumPublishers() > 0;
+        },
+        30.0));
   }
 
   // One frame: the sensor sits at x = sensor_x of odom; detections are given in its frame.
@@ -202,8 +203,8 @@ TEST_F(Pipeline, EndToEnd) {
   //    books balance: 20 messages in, 19 answered + 1 dropped with a reason (the 'nowhere'
   //    message, after waiting ~tf_timeout for a transform that never came).
   ASSERT_TRUE(waitFor([&] { return diagnosticValue("dropped: transform_timeout") == "1"; }, 10.0));
-  ASSERT_TRUE(waitFor([&] { return diagnosticValue("tracker resets (time jumped back)") == "1"; },
-                      5.0));
+  ASSERT_TRUE(
+      waitFor([&] { return diagnosticValue("tracker resets (time jumped back)") == "1"; }, 5.0));
   EXPECT_EQ(diagnosticValue("rejected detections: non_finite"), "1");
   EXPECT_EQ(diagnosticValue("rejected detections: unknown_class"), "1");
   EXPECT_FALSE(diagnosticValue("graph build (ms, mean)").empty());
@@ -211,8 +212,12 @@ TEST_F(Pipeline, EndToEnd) {
   const std::size_t answered = tracks_.size();
   EXPECT_EQ(answered + 1, 20u);
   // Diagnostics come once a second: wait for a report that has seen every message.
-  EXPECT_TRUE(waitFor([&] { return diagnosticValue("messages received") == "20" &&
-                                   diagnosticValue("messages published") == "19"; }, 5.0));
+  EXPECT_TRUE(waitFor(
+      [&] {
+        return diagnosticValue("messages received") == "20" &&
+               diagnosticValue("messages published") == "19";
+      },
+      5.0));
   EXPECT_EQ(diagnosticValue("messages dropped"), "1");
 }
 
@@ -224,10 +229,13 @@ TEST(PipelineInProcess, TracksReachEveryConsumerWithoutACopy) {
   ASSERT_TRUE(loader.load("/zero_copy_tracker", "ogr3mot/TrackerNodelet", remappings, {}));
   ros::NodeHandle nh;
   Inbox<ogr3mot::Track3DArray> first, second;
-  ros::Subscriber a = nh.subscribe("/zc_tracks", 10, &Inbox<ogr3mot::Track3DArray>::onMessage, &first);
-  ros::Subscriber b = nh.subscribe("/zc_tracks", 10, &Inbox<ogr3mot::Track3DArray>::onMessage, &second);
+  ros::Subscriber a =
+      nh.subscribe("/zc_tracks", 10, &Inbox<ogr3mot::Track3DArray>::onMessage, &first);
+  ros::Subscriber b =
+      nh.subscribe("/zc_tracks", 10, &Inbox<ogr3mot::Track3DArray>::onMessage, &second);
   ros::Publisher pub = nh.advertise<ogr3mot::Detection3DArray>("/zc_detections", 10);
-  ASSERT_TRUE(waitFor([&] { return pub.getNumSubscribers() > 0 && a.getNumPublishers() > 0; }, 20.0));
+  ASSERT_TRUE(
+      waitFor([&] { return pub.getNumSubscribers() > 0 && a.getNumPublishers() > 0; }, 20.0));
   auto message = boost::make_shared<ogr3mot::Detection3DArray>();
   message->header.stamp = ros::Time::now();
   message->header.frame_id = "odom";
@@ -255,11 +263,13 @@ TEST(PipelineInProcess, AThrowingClassifierDropsFramesThenFallsBackToTheHeuristi
   ros::NodeHandle nh;
   Inbox<ogr3mot::Track3DArray> tracks;
   Inbox<diagnostic_msgs::DiagnosticArray> diagnostics;
-  ros::Subscriber sub = nh.subscribe("/fault_tracks", 20, &Inbox<ogr3mot::Track3DArray>::onMessage, &tracks);
-  ros::Subscriber diag = nh.subscribe("/diagnostics", 50,
-                                      &Inbox<diagnostic_msgs::DiagnosticArray>::onMessage, &diagnostics);
+  ros::Subscriber sub =
+      nh.subscribe("/fault_tracks", 20, &Inbox<ogr3mot::Track3DArray>::onMessage, &tracks);
+  ros::Subscriber diag = nh.subscribe(
+      "/diagnostics", 50, &Inbox<diagnostic_msgs::DiagnosticArray>::onMessage, &diagnostics);
   ros::Publisher pub = nh.advertise<ogr3mot::Detection3DArray>("/fault_detections", 10);
-  ASSERT_TRUE(waitFor([&] { return pub.getNumSubscribers() > 0 && sub.getNumPublishers() > 0; }, 20.0));
+  ASSERT_TRUE(
+      waitFor([&] { return pub.getNumSubscribers() > 0 && sub.getNumPublishers() > 0; }, 20.0));
   const ros::Time start = ros::Time::now();
   const auto send = [&](int k, int cars) {
     auto message = boost::make_shared<ogr3mot::Detection3DArray>();
@@ -290,8 +300,9 @@ TEST(PipelineInProcess, AThrowingClassifierDropsFramesThenFallsBackToTheHeuristi
     }
     return std::string();
   };
-  EXPECT_TRUE(waitFor([&] { return value("dropped: tracker_error") == "3" &&
-                                   value("messages published") == "6"; }, 5.0));
+  EXPECT_TRUE(waitFor(
+      [&] { return value("dropped: tracker_error") == "3" && value("messages published") == "6"; },
+      5.0));
   EXPECT_EQ(value("classifier"), "heuristic (fallback)");
   EXPECT_EQ(value("messages received"), "9");
   EXPECT_TRUE(loader.unload("/fault_tracker"));

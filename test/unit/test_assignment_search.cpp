@@ -10,7 +10,9 @@ using namespace ogr3mot;
 
 namespace {
 
-constexpr std::int64_t node(int slot, int k) { return 2 * slot + k; }
+constexpr std::int64_t node(int slot, int k) {
+  return 2 * slot + k;
+}
 
 AssignmentCandidate candidate(int slot, int k, double score = 0.5) {
   return {node(slot, k), slot, score};
@@ -42,8 +44,8 @@ std::vector<std::int64_t> sorted(std::vector<std::int64_t> nodes) {
 // Fig. 3a: active track edges to one detection per step, all three joined by detection edges.
 TEST(AssignmentSearch, Figure3aThreeMutuallyJoinedMatchesFormTheAssignment) {
   std::mt19937 rng(0);
-  const auto edges = activeEdges({{node(0, 0), node(1, 0)}, {node(0, 0), node(2, 0)},
-                                  {node(1, 0), node(2, 0)}});
+  const auto edges =
+      activeEdges({{node(0, 0), node(1, 0)}, {node(0, 0), node(2, 0)}, {node(1, 0), node(2, 0)}});
   const AssignmentChoice choice =
       selectAssignment({candidate(0, 0), candidate(1, 0), candidate(2, 0)}, edges, rng);
   EXPECT_EQ(sorted(choice.nodes), (std::vector<std::int64_t>{node(0, 0), node(1, 0), node(2, 0)}));
@@ -63,8 +65,8 @@ TEST(AssignmentSearch, Figure3bMissingStepGivesTheTwoNodeAssignment) {
 // matches by detection edges, and it wins although the other has the higher score.
 TEST(AssignmentSearch, Figure3cTheNewestDetectionJoinedToEarlierMatchesWins) {
   std::mt19937 rng(0);
-  const auto edges = activeEdges({{node(0, 0), node(1, 0)}, {node(0, 0), node(2, 0)},
-                                  {node(1, 0), node(2, 0)}});
+  const auto edges =
+      activeEdges({{node(0, 0), node(1, 0)}, {node(0, 0), node(2, 0)}, {node(1, 0), node(2, 0)}});
   const AssignmentChoice choice = selectAssignment(
       {candidate(0, 0), candidate(1, 0), candidate(2, 0, 0.4), candidate(2, 1, 0.95)}, edges, rng);
   EXPECT_EQ(sorted(choice.nodes), (std::vector<std::int64_t>{node(0, 0), node(1, 0), node(2, 0)}));

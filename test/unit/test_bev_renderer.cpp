@@ -29,15 +29,18 @@ int pixelsOfColour(const cv::Mat& image, const cv::Scalar& colour) {
   const cv::Vec3b background = image.at<cv::Vec3b>(image.rows - 1, image.cols / 2);
   int strongest = 0;
   for (int k = 1; k < 3; ++k) {
-    if (std::abs(colour[k] - background[k]) > std::abs(colour[strongest] - background[strongest])) strongest = k;
+    if (std::abs(colour[k] - background[k]) > std::abs(colour[strongest] - background[strongest]))
+      strongest = k;
   }
   int count = 0;
   for (int r = 0; r < image.rows; ++r) {
     for (int c = 0; c < image.cols; ++c) {
       const cv::Vec3b p = image.at<cv::Vec3b>(r, c);
-      const double a = (p[strongest] - background[strongest]) / (colour[strongest] - background[strongest]);
+      const double a =
+          (p[strongest] - background[strongest]) / (colour[strongest] - background[strongest]);
       bool blend = a > 0.3 && a <= 1.01;
-      for (int k = 0; k < 3 && blend; ++k) blend = std::abs(p[k] - (background[k] + a * (colour[k] - background[k]))) < 12;
+      for (int k = 0; k < 3 && blend; ++k)
+        blend = std::abs(p[k] - (background[k] + a * (colour[k] - background[k]))) < 12;
       count += blend;
     }
   }
@@ -52,8 +55,8 @@ TEST(BevRenderer, TrackIsDrawnAheadOfTheEgoInItsColour) {
   style.metres_per_pixel = 0.5;  // 50 m across
   BevRenderer renderer(style);
   BevFrame frame;
-  frame.ego_yaw = M_PI / 2;              // heading along world +y ...
-  frame.tracks = {car(0.0, 20.0, 7)};    // ... so this track is 20 m straight ahead
+  frame.ego_yaw = M_PI / 2;            // heading along world +y ...
+  frame.tracks = {car(0.0, 20.0, 7)};  // ... so this track is 20 m straight ahead
   const cv::Mat image = renderer.render(frame);
   ASSERT_EQ(image.rows, 200);
   const cv::Scalar colour = BevRenderer::trackColour(7);
@@ -80,13 +83,14 @@ TEST(BevRenderer, TrailsGrowWithTheTrackAndVanishWithIt) {
   const int with_trail = pixelsOfColour(renderer.render(frame), colour);
   EXPECT_GT(with_trail, alone + 40);  // 36 m of trail at 2 px per metre
   frame.tracks.clear();
-  renderer.render(frame);  // the track ended
+  renderer.render(frame);              // the track ended
   frame.tracks = {car(16.0, 0.0, 3)};  // an id seen again starts without the old trail
   EXPECT_LT(pixelsOfColour(renderer.render(frame), colour), with_trail - 40);
 }
 
 TEST(TrackingResultsReader, ReadsBackWhatTheWriterWrote) {
-  const std::string path = (std::filesystem::temp_directory_path() / "ogr3mot_results_roundtrip.json").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "ogr3mot_results_roundtrip.json").string();
   Track track;
   track.id = 42;
   track.box.center = {1.0, 2.0, 0.5};

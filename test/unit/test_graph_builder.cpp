@@ -54,9 +54,11 @@ TEST(GraphBuilder, DetectionNodeFeaturesAreCentredOnTheMeanOfAllDetections) {
   ASSERT_EQ(graph.numDetections(), 2u);
   ASSERT_EQ(graph.detection_features.size(), 2u * kDetectionFeatureDim);
   const std::vector<float> f = row(graph.detection_features, 0, kDetectionFeatureDim);
-  const std::vector<float> expected = {-1, -1, 0, 2, 4, 1.5, 1, 2, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0.8F, 1};
+  const std::vector<float> expected = {-1, -1, 0, 2, 4, 1.5, 1, 2,    1, 0,
+                                       0,  0,  1, 0, 0, 0,   0, 0.8F, 1};
   ASSERT_EQ(f.size(), expected.size());
-  for (std::size_t k = 0; k < f.size(); ++k) EXPECT_NEAR(f[k], expected[k], 1e-6) << "feature " << k;
+  for (std::size_t k = 0; k < f.size(); ++k)
+    EXPECT_NEAR(f[k], expected[k], 1e-6) << "feature " << k;
   const std::vector<float> p = row(graph.detection_features, 1, kDetectionFeatureDim);
   EXPECT_FLOAT_EQ(p[0], 1.0F);
   EXPECT_FLOAT_EQ(p[10 + classIndex(ObjectClass::kPedestrian)], 1.0F);
@@ -164,7 +166,7 @@ TEST(GraphBuilder, TrackNodesStartAtBirthAndTheNewestIsThePrediction) {
   // Centred like the detections (mean x = 1): x of the nodes is 0.1 and 1.2.
   EXPECT_NEAR(graph.track_features[0], 0.1F, 1e-6);
   EXPECT_NEAR(graph.track_features[kTrackFeatureDim], 1.2F, 1e-6);
-  EXPECT_FLOAT_EQ(graph.track_features[7], 1.0F);                           // cos(0)
+  EXPECT_FLOAT_EQ(graph.track_features[7], 1.0F);  // cos(0)
   EXPECT_FLOAT_EQ(graph.track_features[8 + classIndex(ObjectClass::kCar)], 1.0F);
   // One track edge per track node, to the detection of the same frame.
   ASSERT_EQ(graph.numTrackEdges(), 2u);

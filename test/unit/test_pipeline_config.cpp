@@ -42,9 +42,11 @@ TEST_F(PipelineConfigTest, ShippedConfigsLoad) {
   const PipelineConfig nuscenes = loadPipelineConfig((config_dir / "tracker.yaml").string());
   EXPECT_TRUE(nuscenes.tracker.graph.use_velocity);
   EXPECT_EQ(nuscenes.tracker.window_frames, 3u);
-  EXPECT_DOUBLE_EQ(nuscenes.tracker.graph.gates[classIndex(ObjectClass::kPedestrian)].max_speed, 3.0);
-  EXPECT_DOUBLE_EQ(nuscenes.tracker.updater.kalman.noise[classIndex(ObjectClass::kCar)]
-                       .velocity_measurement(0), 0.5);
+  EXPECT_DOUBLE_EQ(nuscenes.tracker.graph.gates[classIndex(ObjectClass::kPedestrian)].max_speed,
+                   3.0);
+  EXPECT_DOUBLE_EQ(
+      nuscenes.tracker.updater.kalman.noise[classIndex(ObjectClass::kCar)].velocity_measurement(0),
+      0.5);
   const PipelineConfig kitti = loadPipelineConfig((config_dir / "tracker_kitti.yaml").string());
   EXPECT_FALSE(kitti.tracker.graph.use_velocity);
   EXPECT_FALSE(kitti.tracker.output_coasting_tracks);
@@ -75,9 +77,11 @@ TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
   const std::string typo = write("typo.yaml", "updater:\n  max_time_since_updat: 2.0\n");
   EXPECT_NE(errorOf(typo).find("typo.yaml: top level.updater: unknown key 'max_time_since_updat'"),
             std::string::npos);
-  const std::string twice = write("twice.yaml", "updater:\n  node_threshold: 0.4\n  node_threshold: 0.6\n");
-  EXPECT_NE(errorOf(twice).find("twice.yaml: top level.updater: key 'node_threshold' is given twice"),
-            std::string::npos);
+  const std::string twice =
+      write("twice.yaml", "updater:\n  node_threshold: 0.4\n  node_threshold: 0.6\n");
+  EXPECT_NE(
+      errorOf(twice).find("twice.yaml: top level.updater: key 'node_threshold' is given twice"),
+      std::string::npos);
   const std::string twice_class =
       write("twice_class.yaml", "classes:\n  car: {max_speed: 3, max_speed: 4}\n");
   EXPECT_NE(errorOf(twice_class).find("key 'max_speed' is given twice"), std::string::npos);
@@ -85,8 +89,7 @@ TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
   EXPECT_NE(errorOf(bad_class).find("unknown class 'van'"), std::string::npos);
   const std::string bad_type = write("type.yaml", "window_frames: three\n");
   EXPECT_NE(errorOf(bad_type).find("'window_frames' has the wrong type"), std::string::npos);
-  const std::string bad_noise =
-      write("noise_user.yaml", "kalman_noise_file: short.yaml\n");
+  const std::string bad_noise = write("noise_user.yaml", "kalman_noise_file: short.yaml\n");
   write("short.yaml", "classes:\n  car:\n    initial: [1, 2]\n");
   EXPECT_NE(errorOf(bad_noise).find("'initial' needs 11 values"), std::string::npos);
   EXPECT_NE(errorOf((dir_ / "missing.yaml").string()).find("no such configuration file"),
@@ -94,13 +97,16 @@ TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
   const std::string loop = write("loop.yaml", "extends: loop.yaml\n");
   EXPECT_NE(errorOf(loop).find("cycle"), std::string::npos);
   const std::string matching = write("matching.yaml", "updater:\n  matching: hungarian\n");
-  EXPECT_NE(errorOf(matching).find("'matching' must be one of 'algorithm1', 'mpn', 'naive', not 'hungarian'"),
+  EXPECT_NE(errorOf(matching).find(
+                "'matching' must be one of 'algorithm1', 'mpn', 'naive', not 'hungarian'"),
             std::string::npos);
   // Values that parse but would corrupt results or hang the search are refused with their range.
   for (const auto& [yaml, message] : std::vector<std::pair<std::string, std::string>>{
            {"window_frames: 40\n", "'window_frames' must be within [1, 12], not 40"},
-           {"updater:\n  max_candidates_per_frame: 100\n", "'max_candidates_per_frame' must be within [1, 8]"},
-           {"updater:\n  node_threshold: .nan\n", "'node_threshold' must be within [0, 1], not nan"},
+           {"updater:\n  max_candidates_per_frame: 100\n",
+            "'max_candidates_per_frame' must be within [1, 8]"},
+           {"updater:\n  node_threshold: .nan\n",
+            "'node_threshold' must be within [0, 1], not nan"},
            {"updater:\n  edge_threshold: -0.1\n", "'edge_threshold' must be within [0, 1]"},
            {"updater:\n  max_time_since_update: -1\n", "'max_time_since_update' must be within"},
            {"min_score: 2\n", "'min_score' must be within [0, 1], not 2"},
@@ -109,10 +115,12 @@ TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
     EXPECT_NE(errorOf(write("range.yaml", yaml)).find(message), std::string::npos) << yaml;
   }
   write("nan_noise.yaml", "classes:\n  car:\n    velocity_measurement: [.nan, 1]\n");
-  const std::string bad_variance = write("noise_nan_user.yaml", "kalman_noise_file: nan_noise.yaml\n");
+  const std::string bad_variance =
+      write("noise_nan_user.yaml", "kalman_noise_file: nan_noise.yaml\n");
   EXPECT_NE(errorOf(bad_variance).find("'velocity_measurement' needs finite values in (0, 1e6]"),
             std::string::npos);
   const std::string track_score = write("score.yaml", "updater:\n  track_score: best\n");
-  EXPECT_NE(errorOf(track_score).find("'track_score' must be one of 'classifier', 'detection', 'geometric'"),
+  EXPECT_NE(errorOf(track_score)
+                .find("'track_score' must be one of 'classifier', 'detection', 'geometric'"),
             std::string::npos);
 }

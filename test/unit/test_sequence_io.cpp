@@ -2,12 +2,11 @@
 
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "ogr3mot/sequence_io.h"
 #include "ogr3mot/tracking_results_writer.h"
 #include "test_helpers.h"
-
-#include <nlohmann/json.hpp>
 
 using namespace ogr3mot;
 

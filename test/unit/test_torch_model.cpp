@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "ogr3mot/torch_model.h"
@@ -12,7 +12,8 @@ using ogr3mot::TorchModel;
 
 namespace {
 const std::string kModelPath = std::string(OGR3MOT_TEST_BINARY_DIR) + "/segment_sum.pt";
-const std::string kExpectedPath = std::string(OGR3MOT_TEST_BINARY_DIR) + "/segment_sum_expected.json";
+const std::string kExpectedPath =
+    std::string(OGR3MOT_TEST_BINARY_DIR) + "/segment_sum_expected.json";
 
 class RecordingSink : public ogr3mot::LogSink {
  public:
@@ -50,8 +51,7 @@ TEST(TorchModel, ScriptedIndexAddModuleMatchesPythonAndReference) {
   const torch::Tensor segment = torch::tensor(segment_list, torch::kLong);
   const int64_t num_segments = expected["num_segments"].get<int64_t>();
 
-  const torch::Tensor output =
-      model.forward({values, segment, num_segments}).toTensor();
+  const torch::Tensor output = model.forward({values, segment, num_segments}).toTensor();
   const torch::Tensor python_output = tensorFromRows(expected["output"]);
   ASSERT_EQ(output.sizes(), python_output.sizes());
   EXPECT_TRUE(torch::allclose(output, python_output, 1e-6, 1e-6));

@@ -117,9 +117,9 @@ class NodeProbabilityClassifier : public AllActiveClassifier {
 };
 
 TEST(Tracker, TrackScoreIsTheMeanDetectorScoreTheClassifierProbabilityOrTheirGeometricMean) {
-  for (const auto& [kind, expected] : {std::pair{TrackScore::kDetection, 0.8},
-                                       std::pair{TrackScore::kClassifier, 0.6},
-                                       std::pair{TrackScore::kGeometric, std::sqrt(0.8 * 0.6)}}) {
+  for (const auto& [kind, expected] :
+       {std::pair{TrackScore::kDetection, 0.8}, std::pair{TrackScore::kClassifier, 0.6},
+        std::pair{TrackScore::kGeometric, std::sqrt(0.8 * 0.6)}}) {
     TrackerConfig config = config2Hz();
     config.updater.track_score = kind;
     SilentSink sink;
@@ -147,7 +147,8 @@ TEST(Tracker, ScoresThatAreNotProbabilitiesCountAsInactiveAndAreCounted) {
   Tracker tracker(config2Hz(), std::make_unique<BrokenClassifier>(), sink);
   for (int k = 0; k < 4; ++k) tracker.step(makeFrame(0.5 * k, {car(1.0 * k, 0.0, 1)}));
   EXPECT_TRUE(tracker.tracks().empty());  // NaN nodes never start a track
-  EXPECT_GE(tracker.counters().invalid_scores, 4u + 3u);  // 4 frames' nodes, 3 detection edges at least
+  EXPECT_GE(tracker.counters().invalid_scores,
+            4u + 3u);  // 4 frames' nodes, 3 detection edges at least
   for (const float score : tracker.lastScores().detection_edge) EXPECT_EQ(score, 0.0F);
 }
 
@@ -227,10 +228,12 @@ TEST(Tracker, MpnBaselineTracksThroughDetectionEdgesWithoutTrackNodes) {
   for (const Track& track : tracker.tracks()) EXPECT_EQ(track.hits, 6u);
   for (const TrackAssignment& assignment : tracker.updater().lastAssignments()) {
     EXPECT_TRUE(assignment.updated);
-    EXPECT_EQ(assignment.quality, 2);  // active edges to the track's detections of both earlier frames
+    EXPECT_EQ(assignment.quality,
+              2);  // active edges to the track's detections of both earlier frames
   }
   // Each track kept its own object (the two cars are 3 m apart, closer than the edge gate).
-  for (const TrackRecord& record : tracker.updater().tracks()) EXPECT_EQ(record.gt_votes.size(), 1u);
+  for (const TrackRecord& record : tracker.updater().tracks())
+    EXPECT_EQ(record.gt_votes.size(), 1u);
 }
 
 TEST(Tracker, OlderTracksChooseFirst) {
@@ -322,7 +325,8 @@ TEST(Tracker, BadDetectionsAreDroppedAndCountedWhileTheRestIsTracked) {
   Detection fast_car = car(30.0, 0.0, 7);
   fast_car.has_velocity = true;
   fast_car.velocity.x() = 1e5;
-  tracker.step(makeFrame(0.0, {car(0.0, 0.0, 1), nan_car, flat_car, bad_score, far_car, huge_car, fast_car}));
+  tracker.step(makeFrame(
+      0.0, {car(0.0, 0.0, 1), nan_car, flat_car, bad_score, far_car, huge_car, fast_car}));
   tracker.step(makeFrame(0.5, {nan_car, car(1.0, 0.0, 1)}));
   tracker.step(makeFrame(1.0, {}));  // an empty frame is a valid frame
   tracker.step(makeFrame(1.5, {car(3.0, 0.0, 1)}));
@@ -347,7 +351,7 @@ TEST(DuplicateSuppressor, DropsTheLowerScoredCrossClassTwinOnly) {
   DuplicateSuppressor suppressor({true, 1.0});
   std::vector<Detection> detections = {
       makeDetection(0.0, 0.0, ObjectClass::kTruck, 0.9),
-      makeDetection(0.3, 0.2, ObjectClass::kBus, 0.5),   // twin of the truck: dropped
+      makeDetection(0.3, 0.2, ObjectClass::kBus, 0.5),    // twin of the truck: dropped
       makeDetection(0.4, 0.0, ObjectClass::kTruck, 0.4),  // same class: kept
       makeDetection(5.0, 0.0, ObjectClass::kCar, 0.3),
       makeDetection(5.0, 1.5, ObjectClass::kPedestrian, 0.8),  // 1.5 m away: kept
