@@ -132,6 +132,13 @@ class NmpNetwork(nn.Module):
                              track_edge_track: Tensor, track_edge_detection: Tensor
                              ) -> List[Tuple[Tensor, Tensor, Tensor]]:
         """Classifier logits after every iteration (iteration 0 when L = 0), for training."""
+        return self.logits(detection, track, detection_edge, track_edge, edge_source, edge_target,
+                           track_edge_track, track_edge_detection, True)
+
+    def logits(self, detection: Tensor, track: Tensor, detection_edge: Tensor, track_edge: Tensor,
+               edge_source: Tensor, edge_target: Tensor, track_edge_track: Tensor, track_edge_detection: Tensor,
+               every_iteration: bool) -> List[Tuple[Tensor, Tensor, Tensor]]:
+        """Classifier logits after every iteration, or (inference) after the last one only."""
         num_detections, num_tracks = detection.size(0), track.size(0)
         detection, track = self.norm_detection(detection), self.norm_track(track)
         detection_edge, track_edge = self.norm_detection_edge(detection_edge), self.norm_track_edge(track_edge)
@@ -145,7 +152,7 @@ class NmpNetwork(nn.Module):
         h_td0 = self.encode_track_edge(track_edge)
         h_d, h_t, h_dd, h_td = h_d0, h_t0, h_dd0, h_td0
         out: List[Tuple[Tensor, Tensor, Tensor]] = []
-        for _ in range(self.iterations):
+        for iteration in range(self.iterations):
             h_dd = self.update_detection_edge(torch.cat([h_d[edge_source], h_d[edge_target], h_dd, h_dd0], 1))
             h_td = self.update_track_edge(torch.cat([h_t[track_edge_track], h_d[track_edge_detection], h_td, h_td0], 1))
             # Time-aware: the later end of an edge hears its past, the earlier end its future.
@@ -165,8 +172,9 @@ class NmpNetwork(nn.Module):
                 track_inputs += [h_t, h_t0]
             h_d = self.update_detection(torch.cat(detection_inputs, 1))
             h_t = self.update_track(torch.cat(track_inputs, 1))
-            out.append((self.classify_detection(h_d).squeeze(1), self.classify_detection_edge(h_dd).squeeze(1),
-                        self.classify_track_edge(h_td).squeeze(1)))
+            if every_iteration or iteration == self.iterations - 1:
+                out.append((self.classify_detection(h_d).squeeze(1), self.classify_detection_edge(h_dd).squeeze(1),
+                            self.classify_track_edge(h_td).squeeze(1)))
         if self.iterations == 0:
             out.append((self.classify_detection(h_d).squeeze(1), self.classify_detection_edge(h_dd).squeeze(1),
                         self.classify_track_edge(h_td).squeeze(1)))
@@ -175,9 +183,10 @@ class NmpNetwork(nn.Module):
     def forward(self, detection: Tensor, track: Tensor, detection_edge: Tensor, track_edge: Tensor,
                 edge_source: Tensor, edge_target: Tensor, track_edge_track: Tensor,
                 track_edge_detection: Tensor) -> Tuple[Tensor, Tensor, Tensor]:
-        """Probabilities of the last iteration: detections, detection edges, track edges."""
-        last = self.logits_per_iteration(detection, track, detection_edge, track_edge, edge_source,
-                                         edge_target, track_edge_track, track_edge_detection)[-1]
+        """Probabilities of the last iteration: detections, detection edges, track edges (the
+        classifier heads run once, after the last iteration)."""
+        last = self.logits(detection, track, detection_edge, track_edge, edge_source, edge_target,
+                           track_edge_track, track_edge_detection, False)[-1]
         return torch.sigmoid(last[0]), torch.sigmoid(last[1]), torch.sigmoid(last[2])
 
 

@@ -164,6 +164,24 @@ def test_every_committed_model_loads_and_runs_in_cpp_as_in_python(model, scenes)
             np.testing.assert_allclose(got[name], reference, atol=1e-5, rtol=0)
 
 
+@pytest.mark.parametrize("model", SHIPPED_MODELS, ids=lambda path: path.name)
+def test_the_inference_forward_gives_the_shipped_models_scores(model, scenes) -> None:
+    # Today's forward runs the classifier heads after the last iteration only; the shipped files
+    # were scripted with heads after every iteration: same weights, same scores.
+    info = json.loads(model.with_suffix(".json").read_text())
+    shipped = torch.jit.load(str(model)).eval()
+    network = NmpNetwork(iterations=info["iterations"], window_frames=info["window_frames"],
+                         use_velocity=info["use_velocity"], use_track_nodes=info.get("use_track_nodes", True),
+                         node_self_input=info.get("node_self_input", False))
+    network.load_state_dict(shipped.state_dict())
+    scripted = torch.jit.script(network.eval())
+    graphs = bindings().generate_graphs(str(scenes[1]), str(REPO_ROOT / info["config"]))
+    for g in graphs[4:8]:
+        with torch.no_grad():
+            for got, expected in zip(scripted(*graph_tensors(g)), shipped(*graph_tensors(g))):
+                torch.testing.assert_close(got, expected, atol=1e-5, rtol=0)
+
+
 def test_a_torchscript_file_that_is_not_an_nmp_model_is_refused(tmp_path) -> None:
     py = bindings()
     path = tmp_path / "other.pt"
