@@ -63,7 +63,8 @@ log "fuzz step took $(($(date +%s) - fuzz_start)) s"
 expected=(--expect pytest --expect rostest-test_ros_detection_filter --expect rosunit-detection_filter_ros
   --expect rostest-test_ros_launch_config --expect rosunit-launch_config
   --expect rostest-test_ros_soak --expect rosunit-soak
-  --expect rostest-test_ros_node_exit --expect rosunit-node_exit)
+  --expect rostest-test_ros_node_exit --expect rosunit-node_exit
+  --expect rostest-test_ros_sim_time --expect rosunit-sim_time)
 for variant in nmp heuristic; do
   expected+=(--expect "rostest-test_ros_bag_regression_${variant}" --expect "rosunit-bag_regression_${variant}")
 done

@@ -85,6 +85,8 @@ add_rostest(ros/bag_regression_heuristic.test DEPENDENCIES ogr3mot_nodelets)
 add_rostest(ros/bag_regression_nmp.test DEPENDENCIES ogr3mot_nodelets)
 # tracker.launch takes the classifier and model from the config unless an argument overrides them.
 add_rostest(ros/launch_config.test DEPENDENCIES ogr3mot_nodelets)
+# Simulated time (/use_sim_time, /clock): tracked under the frames' stamps, timed on the ROS clock.
+add_rostest(ros/sim_time.test DEPENDENCIES ogr3mot_nodelets)
 # The plain node's start-up failures end it with status 1 and the reason.
 add_rostest(ros/node_exit.test DEPENDENCIES ogr3mot_tracker_node)
 # 20,000 frames with resets, time jumps, tf gaps and bursts: heap, books and ids (soak_check.py).

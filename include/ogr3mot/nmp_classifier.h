@@ -23,10 +23,11 @@ struct NmpModelInfo {
 // The learned classifier: the TorchScript NMP network of Sec. 3.2 on CUDA or the CPU. On the CPU
 // the graph's arrays go to the model without conversion (from_blob); on CUDA they are packed into
 // one pinned staging buffer and sent with one host->device copy. One forward per frame, one copy
-// of the three score vectors back; the staging buffers only grow, so a steady stream allocates
-// nothing. Loading refuses a model whose feature schema, window length, velocity setting or class
-// list differ from this build and config, with a message that says which. Needs no PCL: builds
-// on a machine with only libtorch (test/device); this header needs no libtorch either.
+// of the three score vectors back; the staging buffers only grow (the forward's activations come
+// from libtorch's allocators). Loading refuses a model whose feature schema, window length,
+// velocity setting or class list differ from this build and config, or whose weights no longer
+// match their export digest, with a message that says which. Needs no PCL: builds on a machine
+// with only libtorch (test/device); this header needs no libtorch either.
 class NmpClassifier : public Classifier {
  public:
   NmpClassifier(const std::string& model_path, ComputeDevice device, std::size_t window_frames,
