@@ -17,6 +17,7 @@ budget:                       # per-frame work bound (docs/reliability.md); cuts
 classifier: heuristic         # heuristic | oracle (needs ground truth) | nmp
 model_path: ""                # TorchScript model for nmp (relative to this file)
 device: cuda                  # cuda | cpu; cuda falls back to cpu without a GPU
+cpu_threads: 1                # threads of the NMP classifier on the CPU (libtorch and BLAS, process-wide)
 
 graph:
   use_velocity: true                 # false for detectors without velocity (PointRCNN)

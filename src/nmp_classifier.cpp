@@ -145,8 +145,8 @@ void checkWeights(const torch::jit::Module& module, const std::string& path, Log
 
 class NmpClassifier::Runtime {
  public:
-  Runtime(const std::string& model_path, ComputeDevice device, LogSink& log)
-      : model(model_path, device, log) {}
+  Runtime(const std::string& model_path, ComputeDevice device, LogSink& log, int cpu_threads)
+      : model(model_path, device, log, cpu_threads) {}
 
   // The model's inputs over the graph's arrays (CPU) or over one staged copy of them (CUDA).
   std::vector<c10::IValue> inputs(const TrackingGraph& graph) {
@@ -164,8 +164,9 @@ class NmpClassifier::Runtime {
 };
 
 NmpClassifier::NmpClassifier(const std::string& model_path, ComputeDevice device,
-                             std::size_t window_frames, bool use_velocity, LogSink& log)
-    : runtime_(std::make_unique<Runtime>(model_path, device, log)) {
+                             std::size_t window_frames, bool use_velocity, LogSink& log,
+                             int cpu_threads)
+    : runtime_(std::make_unique<Runtime>(model_path, device, log, cpu_threads)) {
   torch::jit::Module& module = runtime_->model.module();
   info_.feature_schema_version =
       static_cast<int>(attribute<std::int64_t>(module, model_path, "feature_schema_version"));

@@ -11,9 +11,9 @@ std::unique_ptr<Classifier> makePipelineClassifier(const PipelineConfig& config,
   if (config.classifier != "nmp") return makeClassifier(config);
   if (config.model_path.empty()) throw ConfigError("classifier 'nmp' needs a model_path");
 #ifdef OGR3MOT_WITH_TORCH
-  return std::make_unique<NmpClassifier>(config.model_path, computeDeviceFromName(config.device),
-                                         config.tracker.window_frames,
-                                         config.tracker.graph.use_velocity, log);
+  return std::make_unique<NmpClassifier>(
+      config.model_path, computeDeviceFromName(config.device), config.tracker.window_frames,
+      config.tracker.graph.use_velocity, log, config.cpu_threads);
 #else
   (void)log;
   throw ConfigError(

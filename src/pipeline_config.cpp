@@ -180,6 +180,7 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   root.read("classifier", config.classifier);
   root.read("model_path", config.model_path);
   root.read("device", config.device);
+  root.readInRange("cpu_threads", config.cpu_threads, 1, 64);
   if (config.model_path != previous_model) config.model_path = besideFile(path, config.model_path);
 
   Section validator = root.child("validator");

@@ -1,5 +1,6 @@
 #include "ogr3mot/torch_model.h"
 
+#include <ATen/Parallel.h>
 #include <dlfcn.h>
 #include <torch/csrc/jit/passes/tensorexpr_fuser.h>
 #include <torch/cuda.h>
@@ -42,18 +43,21 @@ torch::jit::Module loadModule(const std::string& path, const torch::Device& devi
   }
 }
 
-// A multi-threaded OpenBLAS under libtorch's own threads spins up threads for every small matrix
-// product of a graph (measured: 53.6 -> 4.2 ms per synthetic frame with one BLAS thread). Found
-// at run time, so any BLAS (or none) links.
-void useOneBlasThread() {
+// OpenBLAS left at its default (one thread per core) under libtorch's own threads spins up
+// threads for every small matrix product of a graph (measured: 53.6 -> 4.2 ms per synthetic frame
+// with one BLAS thread), so it gets exactly the classifier's threads. Found at run time, so any
+// BLAS (or none) links.
+void setCpuThreads(int threads) {
+  at::set_num_threads(threads);
   using SetThreads = void (*)(int);
   if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
-    set(1);
+    set(threads);
 }
 
 }  // namespace
 
-TorchModel::TorchModel(const std::string& path, ComputeDevice requested, LogSink& log)
+TorchModel::TorchModel(const std::string& path, ComputeDevice requested, LogSink& log,
+                       int cpu_threads)
     : path_(path), device_(chooseDevice(requested, log)), module_(loadModule(path, device_)) {
   // TorchScript's kernel fuser specialises on tensor shapes, and every frame's graph has other
   // sizes: it would recompile in the loop (latency spikes), and on torch 2.11 with CUDA it failed
@@ -63,7 +67,7 @@ TorchModel::TorchModel(const std::string& path, ComputeDevice requested, LogSink
   // an order of magnitude slower (measured: 42 -> 4.3 ms per synthetic graph); flushing them to
   // zero changes no score beyond 1e-30.
   at::globalContext().setFlushDenormal(true);
-  if (!device_.is_cuda()) useOneBlasThread();
+  if (!device_.is_cuda()) setCpuThreads(cpu_threads);
 }
 
 c10::IValue TorchModel::forward(std::vector<c10::IValue> inputs) {

@@ -31,7 +31,7 @@ struct NmpModelInfo {
 class NmpClassifier : public Classifier {
  public:
   NmpClassifier(const std::string& model_path, ComputeDevice device, std::size_t window_frames,
-                bool use_velocity, LogSink& log);
+                bool use_velocity, LogSink& log, int cpu_threads = 1);
   ~NmpClassifier() override;
 
   using Classifier::classify;

@@ -15,7 +15,9 @@ namespace ogr3mot {
 // libtorch) exists falls back to the CPU with a warning, so a vehicle without a GPU keeps tracking.
 class TorchModel {
  public:
-  TorchModel(const std::string& path, ComputeDevice requested, LogSink& log);
+  // On the CPU the model's products use `cpu_threads` threads (libtorch's intra-op pool and a
+  // BLAS found at run time; both process-wide).
+  TorchModel(const std::string& path, ComputeDevice requested, LogSink& log, int cpu_threads = 1);
 
   // Runs forward() without autograd; inputs must already be on device().
   c10::IValue forward(std::vector<c10::IValue> inputs);

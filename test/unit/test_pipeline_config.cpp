@@ -103,6 +103,7 @@ TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
   // Values that parse but would corrupt results or hang the search are refused with their range.
   for (const auto& [yaml, message] : std::vector<std::pair<std::string, std::string>>{
            {"window_frames: 40\n", "'window_frames' must be within [1, 12], not 40"},
+           {"cpu_threads: 0\n", "'cpu_threads' must be within [1, 64], not 0"},
            {"updater:\n  max_candidates_per_frame: 100\n",
             "'max_candidates_per_frame' must be within [1, 8]"},
            {"updater:\n  node_threshold: .nan\n",

@@ -1,3 +1,4 @@
+#include <ATen/Parallel.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -102,6 +103,16 @@ TEST(TorchModel, CudaRequestFallsBackToCpuWithAWarningWhenUnavailable) {
     ASSERT_EQ(sink.warnings.size(), 1u);
     EXPECT_NE(sink.warnings[0].find("running the model on the CPU"), std::string::npos);
   }
+}
+
+TEST(TorchModel, CpuThreadsAreSetForTheModelsProducts) {
+  RecordingSink sink;
+  {
+    TorchModel model(kModelPath, ComputeDevice::kCpu, sink, 2);
+    EXPECT_EQ(at::get_num_threads(), 2);
+  }
+  TorchModel model(kModelPath, ComputeDevice::kCpu, sink);
+  EXPECT_EQ(at::get_num_threads(), 1);
 }
 
 TEST(TorchModel, DeviceNamesParse) {
