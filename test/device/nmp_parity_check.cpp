@@ -65,12 +65,9 @@ int main(int argc, char** argv) {
   const std::vector<char> bytes((std::istreambuf_iterator<char>(file)),
                                 std::istreambuf_iterator<char>());
   const auto dict = torch::pickle_load(bytes).toGenericDict();
-  const std::vector<std::string> inputs = {"detection_features",      "track_features",
-                                           "detection_edge_features", "track_edge_features",
-                                           "detection_edge_source",   "detection_edge_target",
-                                           "track_edge_track_node",   "track_edge_detection"};
   std::vector<std::vector<torch::Tensor>> columns;
-  for (const std::string& name : inputs) columns.push_back(tensors(dict, name));
+  // In the model's input order (kModelInputNames), which the fills below follow.
+  for (const char* name : ogr3mot::kModelInputNames) columns.push_back(tensors(dict, name));
   std::vector<TrackingGraph> graphs(columns[0].size());
   for (std::size_t g = 0; g < graphs.size(); ++g) {
     fill(graphs[g].detection_features, columns[0][g]);
