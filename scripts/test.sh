@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds ogr3mot in a catkin workspace outside the source tree and runs ALL tests: GoogleTest unit
-# tests, rostests (through catkin's run_tests), pytest, the core's tests in a plain-CMake build
-# without ROS, the sanitizer step and a fuzzing smoke run. Ends with one summary line:
+# tests, rostests (through catkin's run_tests), pytest, lint, the sanitizer step (a plain-CMake
+# build without ROS) and a fuzzing smoke run. Ends with one summary line:
 #   ogr3mot tests: N passed, M failed
 # and exits non-zero if anything failed or did not run.
 # Usage: scripts/test.sh            (set-up is scripts/setup.sh; README runs both)
@@ -46,10 +46,7 @@ OGR3MOT_DEVEL="${workspace}/devel" "${venv_dir}/bin/python" -m pytest -q -p no:c
 log "format and lint checks (scripts/lint.sh)"
 "${repo_root}/scripts/lint.sh" "${results_dir}/ogr3mot" || log "lint step failed"
 
-log "building the core, torch classifier and CLI with plain CMake, no ROS (scripts/build_plain.sh)"
-"${repo_root}/scripts/build_plain.sh" "${results_dir}/ogr3mot" || log "plain-CMake step failed"
-
-log "running the core gtests and CLI cases under ASan + UBSan (scripts/sanitize.sh)"
+log "plain CMake without ROS: the core gtests and CLI cases under ASan + UBSan (scripts/sanitize.sh)"
 sanitize_start=$(date +%s)
 "${repo_root}/scripts/sanitize.sh" "${results_dir}/ogr3mot" || log "sanitizer step failed"
 log "sanitizer step took $(($(date +%s) - sanitize_start)) s"
@@ -72,6 +69,6 @@ for source in "${repo_root}"/test/unit/test_*.cpp; do
   expected+=(--expect "gtest-$(basename "$source" .cpp)")
   [ "$(basename "$source" .cpp)" = test_torch_model ] || expected+=(--expect "sanitize-$(basename "$source" .cpp)")
 done
-expected+=(--expect sanitize-cli --expect plain-ctest --expect lint)
+expected+=(--expect sanitize-cli --expect lint)
 for harness in sequence_reader config_loader tracker_step; do expected+=(--expect "fuzz-${harness}"); done
 "${venv_dir}/bin/python" "${repo_root}/scripts/summarize_test_results.py" "$results_dir" "${expected[@]}"

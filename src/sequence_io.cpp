@@ -111,7 +111,7 @@ Sequence readSequence(const std::string& path) {
   json root;
   try {
     root = json::parse(in);
-  } catch (const json::parse_error& error) {
+  } catch (const json::exception& error) {  // syntax, and numbers beyond double (out_of_range)
     throw SequenceFormatError(path + ": not valid JSON: " + error.what());
   }
   const RecordReader top(path, "top level", root);

@@ -94,6 +94,10 @@ TEST(SequenceIo, MissingFileAndBrokenJsonGiveClearErrors) {
   } catch (const SequenceFormatError& error) {
     EXPECT_NE(std::string(error.what()).find(path + ": not valid JSON"), std::string::npos);
   }
+  // A number beyond double's range (found by fuzz_sequence_reader): nlohmann's out_of_range
+  // escaped the reader and terminated the CLI.
+  std::ofstream(path) << "{\"format\": 777e38888}";
+  EXPECT_THROW(readSequence(path), SequenceFormatError);
   std::remove(path.c_str());
 }
 
