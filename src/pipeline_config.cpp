@@ -87,7 +87,7 @@ class Section {
   void forEachClass(Visit visit) {
     if (!node_) return;
     for (const auto& entry : node_) {
-      const std::string name = entry.first.as<std::string>();
+      const std::string name = keyName(entry.first);
       const std::optional<ObjectClass> object_class = classFromName(name);
       if (!object_class) fail("unknown class '" + name + "'");
       seen_.insert(name);
@@ -97,13 +97,20 @@ class Section {
     }
   }
 
+  // A mapping key as text; a key that is not a plain scalar (`? [a, b]`, an empty `?`) is an
+  // error (found by fuzz_config_loader: yaml-cpp's conversion error escaped the loader).
+  std::string keyName(const YAML::Node& key) const {
+    if (!key.IsScalar()) fail("a key that is not a plain name");
+    return key.Scalar();
+  }
+
   // Refuses keys nothing read (typos) and keys given twice (YAML parsers keep one of the two
   // silently, and which one differs between them).
   void finish() const {
     if (!node_) return;
     std::set<std::string> keys;
     for (const auto& entry : node_) {
-      const std::string key = entry.first.as<std::string>();
+      const std::string key = keyName(entry.first);
       if (!keys.insert(key).second) fail("key '" + key + "' is given twice");
       if (seen_.count(key) == 0) fail("unknown key '" + key + "'");
     }

@@ -77,6 +77,11 @@ TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
   const std::string typo = write("typo.yaml", "updater:\n  max_time_since_updat: 2.0\n");
   EXPECT_NE(errorOf(typo).find("typo.yaml: top level.updater: unknown key 'max_time_since_updat'"),
             std::string::npos);
+  // Found by fuzz_config_loader: yaml-cpp's conversion error escaped the loader.
+  const std::string complex_key = write("complex_key.yaml", "? [window_frames, 3]\n: 1\n");
+  EXPECT_NE(errorOf(complex_key).find("a key that is not a plain name"), std::string::npos);
+  const std::string empty_key = write("empty_key.yaml", "?\nclasses: {}\n");
+  EXPECT_NE(errorOf(empty_key).find("a key that is not a plain name"), std::string::npos);
   const std::string twice =
       write("twice.yaml", "updater:\n  node_threshold: 0.4\n  node_threshold: 0.6\n");
   EXPECT_NE(
