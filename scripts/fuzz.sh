@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # Builds the core's libFuzzer harnesses (test/fuzz) with clang, AddressSanitizer and
-# UndefinedBehaviorSanitizer, runs each for SECONDS on a copy of its seed corpus
-# (test/fuzz/corpus/<name>), and writes one JUnit file per harness (its exec count and covered
-# edges in the case's output) for scripts/summarize_test_results.py. A crash, a sanitizer
-# report, a timeout or an out-of-memory is a failure, its input kept beside the result file.
-# Usage: scripts/fuzz.sh RESULTS_DIR [SECONDS]     (CI: 60 s per harness; long runs: e.g. 3600)
+# UndefinedBehaviorSanitizer, runs each on a copy of its seed corpus (test/fuzz/corpus/<name>),
+# and writes one JUnit file per harness (its exec count and covered edges in the case's output)
+# for scripts/summarize_test_results.py. A crash, a sanitizer report, a timeout or an
+# out-of-memory is a failure, its input kept beside the result file.
+# Usage: scripts/fuzz.sh RESULTS_DIR [SECONDS]
+#   without SECONDS (CI): a fixed number of executions per harness from a fixed seed, so a run
+#   is repeatable (about a minute each here); with SECONDS: exploration for that long each.
 # Environment: OGR3MOT_FUZZ_BUILD (default /tmp/ogr3mot_fuzz-<uid>), OGR3MOT_JOBS (2).
 set -euo pipefail
 
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 results="${1:?usage: fuzz.sh RESULTS_DIR [SECONDS]}"
-seconds="${2:-60}"
+seconds="${2:-}"
 build="${OGR3MOT_FUZZ_BUILD:-/tmp/ogr3mot_fuzz-$(id -u)}"
 jobs="${OGR3MOT_JOBS:-2}"
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
@@ -21,6 +23,7 @@ log() { echo "[fuzz] $*"; }
 flags="-g -fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow -fno-sanitize-recover=all"
 flags+=" -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
 harnesses=(fuzz_sequence_reader fuzz_config_loader fuzz_tracker_step)
+declare -A runs=([fuzz_sequence_reader]=200000 [fuzz_config_loader]=50000 [fuzz_tracker_step]=20000)
 start=$(date +%s)
 if ! CC=clang-14 CXX=clang++-14 cmake -S "$repo_root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
        -DCMAKE_CXX_FLAGS="$flags" -DOGR3MOT_WITH_ROS=OFF -DOGR3MOT_WITH_TORCH=OFF -DOGR3MOT_WITH_BEV=OFF \
@@ -39,12 +42,20 @@ status=0
 for harness in "${harnesses[@]}"; do
   name="${harness#fuzz_}"
   work="${build}/corpus/${name}"
+  [ -n "$seconds" ] || rm -rf "$work"  # a repeatable run starts from the seed corpus alone
   mkdir -p "$work"
-  log "${harness}: ${seconds} s"
+  if [ -n "$seconds" ]; then
+    budget=(-max_total_time="$seconds")
+    what="${seconds} s"
+  else
+    budget=(-seed=1 -runs="${runs[$harness]}")
+    what="${runs[$harness]} executions, seed 1"
+  fi
+  log "${harness}: ${what}"
   output="${results}/fuzz-${name}.log"
   failed=0
   # New inputs go to the work folder; the seed corpus in the repository stays as it is.
-  "${build}/test/fuzz/${harness}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  "${build}/test/fuzz/${harness}" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="${results}/fuzz-${name}-" "$work" \
     "${repo_root}/test/fuzz/corpus/${name}" >"$output" 2>&1 || failed=1
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$output" | grep -o '[0-9]*$' || echo 0)
@@ -54,7 +65,7 @@ for harness in "${harnesses[@]}"; do
   {
     echo "<testsuites><testsuite name=\"fuzz-${name}\"><testcase name=\"${harness}\">"
     [ "$failed" -eq 1 ] && echo "<failure message=\"crash or sanitizer report (see fuzz-${name}.log)\"/>"
-    echo "<system-out>${execs} executions, ${edges} covered edges in ${seconds} s</system-out>"
+    echo "<system-out>${execs} executions, ${edges} covered edges (${what})</system-out>"
     echo "</testcase></testsuite></testsuites>"
   } >"${results}/fuzz-${name}.xml"
 done

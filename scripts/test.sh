@@ -51,9 +51,9 @@ sanitize_start=$(date +%s)
 "${repo_root}/scripts/sanitize.sh" "${results_dir}/ogr3mot" || log "sanitizer step failed"
 log "sanitizer step took $(($(date +%s) - sanitize_start)) s"
 
-log "fuzzing the sequence reader, config loader and tracker step, 60 s each (scripts/fuzz.sh)"
+log "fuzzing the sequence reader, config loader and tracker step, a fixed seed and count each (scripts/fuzz.sh)"
 fuzz_start=$(date +%s)
-"${repo_root}/scripts/fuzz.sh" "${results_dir}/ogr3mot" 60 || log "fuzz step failed"
+"${repo_root}/scripts/fuzz.sh" "${results_dir}/ogr3mot" || log "fuzz step failed"
 log "fuzz step took $(($(date +%s) - fuzz_start)) s"
 
 # Every GoogleTest source must have produced a result file (a crashed or unbuilt test counts).
