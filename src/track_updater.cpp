@@ -232,7 +232,8 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
     const std::int64_t previous_sequence =
         window.at(static_cast<std::size_t>(previous_slot)).sequence;
     std::vector<std::int64_t> preliminary_nodes;
-    std::vector<std::uint32_t> reserved_id(graph.numDetections(), 0);
+    // With output_preliminary: the id each preliminary node reserved (scratch, reused).
+    if (!preliminary_ids_.empty()) reserved_id_.assign(graph.numDetections(), 0);
     for (std::size_t p = 0; p < preliminary_.size(); ++p) {
       const DetectionRef& ref = preliminary_[p];
       if (ref.frame_sequence != previous_sequence) continue;
@@ -240,7 +241,7 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
       if (used_[static_cast<std::size_t>(node)]) continue;
       preliminary_nodes.push_back(node);
       if (!preliminary_ids_.empty())
-        reserved_id[static_cast<std::size_t>(node)] = preliminary_ids_[p];
+        reserved_id_[static_cast<std::size_t>(node)] = preliminary_ids_[p];
     }
     // Stronger preliminaries choose first; each newest detection confirms at most one.
     std::stable_sort(preliminary_nodes.begin(), preliminary_nodes.end(),
@@ -274,7 +275,8 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
       const auto earlier_node = static_cast<std::size_t>(preliminary_nodes[r]);
       addTrack(window, newest, &earlier,
                scores.detection[static_cast<std::size_t>(best)] + scores.detection[earlier_node],
-               previous_frame.timestamp, now, reserved_id[earlier_node]);
+               previous_frame.timestamp, now,
+               preliminary_ids_.empty() ? 0 : reserved_id_[earlier_node]);
     }
   }
 

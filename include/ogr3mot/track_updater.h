@@ -127,6 +127,7 @@ class TrackUpdater {
   ActiveEdgeSet active_edges_;
   AssignmentSearch search_;
   std::vector<bool> used_;
+  std::vector<std::uint32_t> reserved_id_;
   std::vector<TrackAssignment> assignments_;
   std::vector<AssignmentCandidate> candidates_;
   std::vector<ActiveTrackEdge> track_edges_;  // most probable first within a track
