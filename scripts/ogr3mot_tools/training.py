@@ -101,8 +101,9 @@ def element_weights(inputs: List[torch.Tensor], config: TrainingConfig) -> List[
     if not config.class_weights:
         return [None, None, None]
     table = torch.tensor(config.class_weights, dtype=torch.float32, device=inputs[0].device)
-    per_detection = table[detection_classes(inputs[0])]
-    return [per_detection, per_detection[inputs[4]], per_detection[inputs[7]]]
+    per_detection = table[detection_classes(inputs[MODEL_INPUTS.index("detection_features")])]
+    return [per_detection, per_detection[inputs[MODEL_INPUTS.index("detection_edge_source")]],
+            per_detection[inputs[MODEL_INPUTS.index("track_edge_detection")]]]
 
 
 def batch_loss(model: NmpNetwork, inputs: List[torch.Tensor], labels: List[torch.Tensor],
