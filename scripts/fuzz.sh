@@ -17,6 +17,8 @@ build="${OGR3MOT_FUZZ_BUILD:-/tmp/ogr3mot_fuzz-$(id -u)}"
 jobs="${OGR3MOT_JOBS:-2}"
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 log() { echo "[fuzz] $*"; }
+# shellcheck source=scripts/cmake_build_dir.sh
+source "${repo_root}/scripts/cmake_build_dir.sh"
 
 # EIGEN_MALLOC_ALREADY_ALIGNED=1: as in scripts/sanitize.sh (Eigen and the uninstrumented PCL
 # must use one allocator).
@@ -25,6 +27,7 @@ flags+=" -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
 harnesses=(fuzz_sequence_reader fuzz_config_loader fuzz_tracker_step)
 declare -A runs=([fuzz_sequence_reader]=200000 [fuzz_config_loader]=50000 [fuzz_tracker_step]=20000)
 start=$(date +%s)
+prepare_cmake_build_dir "$build" "$repo_root"
 if ! CC=clang-14 CXX=clang++-14 cmake -S "$repo_root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
        -DCMAKE_CXX_FLAGS="$flags" -DOGR3MOT_WITH_ROS=OFF -DOGR3MOT_WITH_TORCH=OFF -DOGR3MOT_WITH_BEV=OFF \
        -DOGR3MOT_WITH_PYTHON=OFF -DOGR3MOT_FUZZ=ON -DBUILD_TESTING=OFF >"${build}.log" 2>&1 ||

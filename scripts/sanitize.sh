@@ -16,6 +16,8 @@ jobs="${OGR3MOT_JOBS:-2}"
 venv_dir="${OGR3MOT_VENV:-${repo_root}/.venv}"
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 log() { echo "[sanitize] $*"; }
+# shellcheck source=scripts/cmake_build_dir.sh
+source "${repo_root}/scripts/cmake_build_dir.sh"
 
 # EIGEN_MALLOC_ALREADY_ALIGNED=1: under ASan Eigen would switch its aligned allocator to a
 # hand-made one (it tests __SANITIZE_ADDRESS__), while the uninstrumented PCL keeps glibc's; a
@@ -32,7 +34,7 @@ cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$flags"
   "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined"
   -DOGR3MOT_WITH_ROS=OFF -DOGR3MOT_WITH_PYTHON=OFF)
 [ -n "${Torch_DIR:-}" ] && cmake_args+=("-DTorch_DIR=${Torch_DIR}")
-mkdir -p "$workspace"
+prepare_cmake_build_dir "$workspace" "$repo_root"
 if ! cmake -S "$repo_root" -B "$workspace" "${cmake_args[@]}" >"${workspace}/build.log" 2>&1 ||
    ! cmake --build "$workspace" -j"$jobs" --target "${tests[@]}" ogr3mot_torch ogr3mot_track \
        >>"${workspace}/build.log" 2>&1; then
