@@ -1,5 +1,5 @@
 """What every baseline shares: its output record, box geometry (3D IoU / GIoU of upright boxes,
-BEV NMS) and the 10-state constant-velocity box Kalman filter of AB3DMOT and SimpleTrack."""
+MCTrack's RO-GDIoU, BEV NMS) and the 10-state constant-velocity box Kalman filter of AB3DMOT and SimpleTrack."""
 from __future__ import annotations
 
 import math
@@ -60,6 +60,24 @@ def giou_3d(a: Box, b: Box) -> float:
     if union <= 0 or hull <= 0:
         return -1.0
     return inter / union - (hull - union) / hull
+
+
+def ro_gdiou_bev(a: Box, b: Box, w1: float, w2: float) -> float:
+    """MCTrack's rotated generalised distance IoU in the bird's-eye view: the BEV IoU minus w1 times
+    the share of the smallest rotated rectangle around both boxes that their union leaves empty,
+    minus w2 times the squared centre distance over that rectangle's squared diagonal. Range
+    [-2, 1] when w1 + w2 = 2 (MCTrack's convention); 1 only for identical boxes."""
+    pa, pb = bev_polygon(a), bev_polygon(b)
+    inter = pa.intersection(pb).area
+    union = pa.area + pb.area - inter
+    enclosing = shapely.minimum_rotated_rectangle(shapely.union(pa, pb))
+    corners = np.array(enclosing.exterior.coords[:3])
+    side_a, side_b = np.linalg.norm(corners[1] - corners[0]), np.linalg.norm(corners[2] - corners[1])
+    enclosing_area, diagonal_sq = side_a * side_b, side_a ** 2 + side_b ** 2
+    if union <= 0 or enclosing_area <= 0:
+        return -2.0
+    centre_sq = (a.translation[0] - b.translation[0]) ** 2 + (a.translation[1] - b.translation[1]) ** 2
+    return inter / union - w1 * (enclosing_area - union) / enclosing_area - w2 * centre_sq / diagonal_sq
 
 
 def bev_nms(detections: list[Detection], iou_threshold: float) -> list[Detection]:
