@@ -83,6 +83,9 @@ target_compile_definitions(test_tracker_pipeline_ros PRIVATE
 # The shipped regression bag through the whole nodelet pipeline (heuristic and learned classifier).
 add_rostest(ros/bag_regression_heuristic.test DEPENDENCIES ogr3mot_nodelets)
 add_rostest(ros/bag_regression_nmp.test DEPENDENCIES ogr3mot_nodelets)
+# The nodelet (lockstep replay) and the offline CLI give the same tracks on the same frames.
+add_rostest(ros/cli_equality.test DEPENDENCIES ogr3mot_nodelets ogr3mot_track)
+add_rostest(ros/cli_equality_nmp.test DEPENDENCIES ogr3mot_nodelets ogr3mot_track)
 # tracker.launch takes the classifier and model from the config unless an argument overrides them.
 add_rostest(ros/launch_config.test DEPENDENCIES ogr3mot_nodelets)
 # Simulated time (/use_sim_time, /clock): tracked under the frames' stamps, timed on the ROS clock.

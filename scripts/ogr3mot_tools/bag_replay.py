@@ -122,6 +122,7 @@ class Replay:
     frames: int = 0
     latencies_s: List[float] = field(default_factory=list)
     scored: List[Tuple[List[PlanarBox], List[PlanarBox]]] = field(default_factory=list)
+    tracks: List[object] = field(default_factory=list)  # per frame played: its Track3DArray or None
     diagnostics: Dict[str, str] = field(default_factory=dict)
 
 
@@ -178,6 +179,7 @@ class LockstepPlayer:
             with self.lock:
                 answered = self.lock.wait_for(lambda: frame.stamp in self.answers, timeout=self.timeout)
                 tracks = self.answers.pop(frame.stamp, None)
+            replay.tracks.append(tracks)
             if not answered:
                 continue
             replay.answered += 1
