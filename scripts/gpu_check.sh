@@ -36,4 +36,7 @@ for model in kitti synthetic; do
   python3 "${repo_root}/scripts/benchmark_nmp.py" --model "${repo_root}/models/${model}.pt" \
     --shard "${shards}/${model}/epoch-0.npz" --device cuda --graphs 200
 done 2>&1 | tee "${out}/parity.txt"
-"${build}/test/device/torch_model_check" "${repo_root}/models/kitti.pt" 2>&1 | tee -a "${out}/parity.txt"
+# TorchModel on CUDA against the CPU with the unit tests' segment-sum model (index_add_ on CUDA).
+python3 "${repo_root}/test/fixtures/make_segment_sum_model.py" --model /tmp/segment_sum.pt \
+  --expected /tmp/segment_sum_expected.json
+"${build}/test/device/torch_model_check" /tmp/segment_sum.pt 2>&1 | tee -a "${out}/parity.txt"
