@@ -57,6 +57,12 @@ ogr3mot_component(TORCH "the NMP classifier (libtorch, OpenSSL's libcrypto)" Tor
 ogr3mot_component(BEV "bird's-eye views (OpenCV)" OGR3MOT_WITH_CORE OpenCV_FOUND)
 ogr3mot_component(PYTHON "the Python bindings used by training (pybind11)"
                   OGR3MOT_WITH_CORE OGR3MOT_WITH_TORCH pybind11_FOUND)
+# Input adapters of other perception stacks' messages: each is built where its package is found.
+if(OGR3MOT_WITH_ROS)
+  find_package(vision_msgs QUIET)
+endif()
+ogr3mot_component(VISION_MSGS "the vision_msgs/Detection3DArray adapter nodelet (vision_msgs 0.0.x)"
+                  OGR3MOT_WITH_ROS vision_msgs_FOUND)
 set(OGR3MOT_WITH_CUDA OFF)
 if(OGR3MOT_WITH_TORCH AND (TARGET torch_cuda OR TORCH_CUDA_LIBRARIES))
   set(OGR3MOT_WITH_CUDA ON)
@@ -210,6 +216,7 @@ if(OGR3MOT_WITH_ROS)
     nodelets/bev_image_nodelet.cpp
     nodelets/detection_filter.cpp
     nodelets/detection_filter_nodelet.cpp
+    nodelets/label_map.cpp
     nodelets/marker_nodelet.cpp
     nodelets/message_conversions.cpp
     nodelets/track_markers.cpp
@@ -217,9 +224,20 @@ if(OGR3MOT_WITH_ROS)
     nodelets/tracker_ros.cpp)
   target_include_directories(ogr3mot_nodelets PUBLIC ${catkin_INCLUDE_DIRS})
   target_link_libraries(ogr3mot_nodelets ogr3mot_pipeline ogr3mot_bev ${catkin_LIBRARIES}
-    Threads::Threads)
+    yaml-cpp Threads::Threads)
   add_dependencies(ogr3mot_nodelets ${PROJECT_NAME}_generate_messages_cpp)
   target_compile_options(ogr3mot_nodelets PRIVATE -Wall -Wextra)
+
+  if(OGR3MOT_WITH_VISION_MSGS)
+    add_library(ogr3mot_vision_msgs_adapter
+      nodelets/vision_msgs_adapter.cpp
+      nodelets/vision_msgs_adapter_nodelet.cpp)
+    target_include_directories(ogr3mot_vision_msgs_adapter PRIVATE ${vision_msgs_INCLUDE_DIRS})
+    target_link_libraries(ogr3mot_vision_msgs_adapter ogr3mot_nodelets ${vision_msgs_LIBRARIES})
+    add_dependencies(ogr3mot_vision_msgs_adapter ${vision_msgs_EXPORTED_TARGETS})
+    target_compile_options(ogr3mot_vision_msgs_adapter PRIVATE -Wall -Wextra)
+    list(APPEND ogr3mot_installed ogr3mot_vision_msgs_adapter)
+  endif()
 
   add_executable(ogr3mot_tracker_node nodelets/tracker_node.cpp)
   target_link_libraries(ogr3mot_tracker_node ogr3mot_nodelets)

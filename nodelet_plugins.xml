@@ -1,18 +1,27 @@
-<library path="lib/libogr3mot_nodelets">
-  <class name="ogr3mot/TrackerNodelet" type="ogr3mot::ros::TrackerNodelet"
-         base_class_type="nodelet::Nodelet">
-    <description>Online OGR3MOT tracker: detections (tf2 into the fixed frame) to tracks.</description>
-  </class>
-  <class name="ogr3mot/MarkerNodelet" type="ogr3mot::ros::MarkerNodelet"
-         base_class_type="nodelet::Nodelet">
-    <description>Tracks and detections to RViz markers (boxes, labels, velocities, trails).</description>
-  </class>
-  <class name="ogr3mot/DetectionFilterNodelet" type="ogr3mot::ros::DetectionFilterNodelet"
-         base_class_type="nodelet::Nodelet">
-    <description>Drops and counts detections unfit for tracking; forwards clean arrays zero-copy.</description>
-  </class>
-  <class name="ogr3mot/BevImageNodelet" type="ogr3mot::ros::BevImageNodelet"
-         base_class_type="nodelet::Nodelet">
-    <description>Tracks, detections and ground truth to a bird's-eye sensor_msgs/Image.</description>
-  </class>
-</library>
+<class_libraries>
+  <library path="lib/libogr3mot_nodelets">
+    <class name="ogr3mot/TrackerNodelet" type="ogr3mot::ros::TrackerNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>Online OGR3MOT tracker: detections (tf2 into the fixed frame) to tracks.</description>
+    </class>
+    <class name="ogr3mot/MarkerNodelet" type="ogr3mot::ros::MarkerNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>Tracks and detections to RViz markers (boxes, labels, velocities, trails).</description>
+    </class>
+    <class name="ogr3mot/DetectionFilterNodelet" type="ogr3mot::ros::DetectionFilterNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>Drops and counts detections unfit for tracking; forwards clean arrays zero-copy.</description>
+    </class>
+    <class name="ogr3mot/BevImageNodelet" type="ogr3mot::ros::BevImageNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>Tracks, detections and ground truth to a bird's-eye sensor_msgs/Image.</description>
+    </class>
+  </library>
+  <!-- Built only where vision_msgs is found (CMake component VISION_MSGS). -->
+  <library path="lib/libogr3mot_vision_msgs_adapter">
+    <class name="ogr3mot/VisionMsgsAdapterNodelet" type="ogr3mot::ros::VisionMsgsAdapterNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>vision_msgs/Detection3DArray (vision_msgs 0.0.x) to ogr3mot detections, classes by a label map.</description>
+    </class>
+  </library>
+</class_libraries>

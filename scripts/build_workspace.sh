@@ -16,6 +16,14 @@ export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 log() { echo "[build] $*" >&2; }
 
 "${repo_root}/scripts/make_workspace.sh" "$workspace" >&2
+if [ "$with_tests" -eq 1 ]; then
+  # Test-only message packages (test/msgs: stand-ins for vision_msgs, ...) so that the optional
+  # adapters are built and tested where Debian has no package for their messages.
+  for package in "${repo_root}"/test/msgs/*/; do
+    link="${workspace}/src/$(basename "$package")"
+    [ "$(readlink -f "$link" 2>/dev/null)" = "$(readlink -f "$package")" ] || { rm -rf "$link"; ln -s "$package" "$link"; }
+  done
+fi
 cmake_args=(-DCMAKE_BUILD_TYPE=Release)
 [ -n "${Torch_DIR:-}" ] && cmake_args+=("-DTorch_DIR=${Torch_DIR}")
 

@@ -73,6 +73,13 @@ add_rostest_gtest(test_detection_filter_ros ros/detection_filter.test ros/test_d
 target_link_libraries(test_detection_filter_ros ${catkin_LIBRARIES})
 add_dependencies(test_detection_filter_ros ${PROJECT_NAME}_generate_messages_cpp ogr3mot_nodelets)
 
+if(OGR3MOT_WITH_VISION_MSGS)
+  add_rostest_gtest(test_vision_msgs_adapter_ros ros/vision_msgs_adapter.test ros/test_vision_msgs_adapter.cpp)
+  target_include_directories(test_vision_msgs_adapter_ros PRIVATE ${vision_msgs_INCLUDE_DIRS})
+  target_link_libraries(test_vision_msgs_adapter_ros ogr3mot_nodelets ${catkin_LIBRARIES} ${vision_msgs_LIBRARIES})
+  add_dependencies(test_vision_msgs_adapter_ros ogr3mot_vision_msgs_adapter)
+endif()
+
 add_rostest_gtest(test_tracker_pipeline_ros ros/tracker_pipeline.test ros/test_tracker_pipeline.cpp)
 target_link_libraries(test_tracker_pipeline_ros ${catkin_LIBRARIES})
 add_dependencies(test_tracker_pipeline_ros ${PROJECT_NAME}_generate_messages_cpp ogr3mot_nodelets
