@@ -311,6 +311,8 @@ void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("tracker resets (time jumped back)", tracker_counters_.resets);
   status.add("invalid classifier scores (set to 0)", tracker_counters_.invalid_scores);
   status.add("edges over budget", tracker_counters_.edges_over_budget);
+  status.add("detections without velocity (config uses velocity)",
+             tracker_counters_.detections_without_velocity);
   // The whole process's malloc heap (the manager's other nodelets included): a soak test reads
   // its growth (test/ros/soak_check.py).
   const struct mallinfo2 heap = mallinfo2();

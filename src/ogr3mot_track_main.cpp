@@ -142,6 +142,7 @@ SceneResult trackScene(const std::string& file, const PipelineConfig& config, Lo
 void printTiming(const std::vector<SceneResult>& results, double wall_s, const Options& options) {
   StageTimes total;
   std::uint64_t rejected = 0;
+  std::uint64_t without_velocity = 0;
   for (const SceneResult& r : results) {
     total.graph_build += r.times.graph_build;
     total.classify += r.times.classify;
@@ -152,6 +153,7 @@ void printTiming(const std::vector<SceneResult>& results, double wall_s, const O
     total.detection_edges += r.times.detection_edges;
     total.track_edges += r.times.track_edges;
     rejected += r.counters.detections.total();
+    without_velocity += r.counters.detections_without_velocity;
   }
   const double frames = std::max<double>(1.0, static_cast<double>(total.frames));
   const auto ms = [&](double seconds) { return 1000.0 * seconds / frames; };
@@ -169,7 +171,8 @@ void printTiming(const std::vector<SceneResult>& results, double wall_s, const O
             << per_frame(total.detection_edges) << " detection edges, "
             << per_frame(total.track_edges) << " track edges\n"
             << std::setprecision(3) << "wall time " << wall_s << " s, detections rejected "
-            << rejected << "\n";
+            << rejected << ", detections without velocity (config uses velocity) "
+            << without_velocity << "\n";
   if (!options.timing.empty()) {
     const nlohmann::json timing = {
         {"frames", total.frames},

@@ -1,5 +1,6 @@
 #include "ogr3mot/tracker.h"
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 #include <stdexcept>
@@ -46,6 +47,20 @@ void Tracker::replaceClassifier(std::unique_ptr<Classifier> classifier) {
   classifier_ = std::move(classifier);
 }
 
+void Tracker::countDetectionsWithoutVelocity() {
+  const auto missing = static_cast<std::uint64_t>(
+      std::count_if(validated_.detections.begin(), validated_.detections.end(),
+                    [](const Detection& d) { return !d.has_velocity; }));
+  if (missing > 0 && counters_.detections_without_velocity == 0) {
+    log_.log(LogLevel::kWarn,
+             "detections without velocity while the config uses detector velocities "
+             "(graph.use_velocity: true, e.g. a model trained with them): they are tracked with "
+             "zero velocity features; for this detector use a config without velocity (counted as "
+             "detections without velocity)");
+  }
+  counters_.detections_without_velocity += missing;
+}
+
 FrameOutcome Tracker::step(const Frame& frame) {
   FrameOutcome outcome = FrameOutcome::kTracked;
   if (has_last_ && frame.timestamp <= last_timestamp_) {
@@ -73,6 +88,7 @@ FrameOutcome Tracker::step(const Frame& frame) {
   validator_.filter(validated_.detections, counters_.detections, frame.ego_pose.translation());
   duplicates_.suppress(validated_.detections, counters_.detections);
   budget_.apply(validated_.detections, counters_.detections);
+  if (config_.graph.use_velocity) countDetectionsWithoutVelocity();
 
   const Clock::time_point build_start = Clock::now();
   if (has_last_) updater_.predict(frame.timestamp - last_timestamp_);

@@ -55,7 +55,10 @@ struct TrackerCounters {
   std::uint64_t resets = 0;
   std::uint64_t invalid_scores = 0;     // classifier outputs that were not probabilities (set to 0)
   std::uint64_t edges_over_budget = 0;  // edges cut by graph.max_edges_per_node
-  RejectionCounter detections;          // detections dropped by the validator, by reason
+  // Detections without velocity while graph.use_velocity is on (a model trained with detector
+  // velocities): tracked, with zero velocity features.
+  std::uint64_t detections_without_velocity = 0;
+  RejectionCounter detections;  // detections dropped by the validator, by reason
 };
 
 // One online tracking step per frame (docs/architecture.md): predict, window, graph, classify,
@@ -81,6 +84,8 @@ class Tracker {
   const TrackerConfig& config() const { return config_; }
 
  private:
+  void countDetectionsWithoutVelocity();
+
   TrackerConfig config_;
   std::unique_ptr<Classifier> classifier_;
   LogSink& log_;

@@ -38,6 +38,7 @@ class AllActiveClassifier : public Classifier {
 TrackerConfig config2Hz() {
   TrackerConfig config;
   config.updater.max_time_since_update = 1.5;
+  config.graph.use_velocity = false;  // the test detections carry no velocity
   return config;
 }
 
@@ -337,6 +338,29 @@ TEST(Tracker, BadDetectionsAreDroppedAndCountedWhileTheRestIsTracked) {
   ASSERT_EQ(tracker.tracks().size(), 1u);
   EXPECT_EQ(tracker.tracks()[0].hits, 3u);
   EXPECT_EQ(tracker.counters().frames_tracked, 4u);
+}
+
+TEST(Tracker, DetectionsWithoutVelocityUnderAVelocityConfigAreTrackedCountedAndWarnedOnce) {
+  SilentSink sink;
+  TrackerConfig config = config2Hz();
+  config.graph.use_velocity = true;
+  Tracker tracker(config, std::make_unique<OracleClassifier>(), sink);
+  Detection with_velocity = car(20.0, 5.0, 2);
+  with_velocity.has_velocity = true;
+  for (int k = 0; k < 3; ++k) {
+    with_velocity.box.center.x() = 20.0 + 0.5 * k;
+    tracker.step(makeFrame(0.5 * k, {car(1.0 * k, 0.0, 1), with_velocity}));
+  }
+  EXPECT_EQ(tracker.counters().detections_without_velocity, 3u);
+  ASSERT_EQ(sink.warnings.size(), 1u);
+  EXPECT_NE(sink.warnings[0].find("without velocity"), std::string::npos);
+  EXPECT_EQ(tracker.tracks().size(), 2u);  // both objects are tracked all the same
+  // A config without velocity expects none: nothing counted.
+  SilentSink quiet;
+  Tracker plain(config2Hz(), std::make_unique<OracleClassifier>(), quiet);
+  plain.step(makeFrame(0.0, {car(0.0, 0.0, 1)}));
+  EXPECT_EQ(plain.counters().detections_without_velocity, 0u);
+  EXPECT_TRUE(quiet.warnings.empty());
 }
 
 TEST(Tracker, StageTimesAreAccumulatedPerFrame) {
