@@ -60,9 +60,12 @@ ogr3mot_component(PYTHON "the Python bindings used by training (pybind11)"
 # Input adapters of other perception stacks' messages: each is built where its package is found.
 if(OGR3MOT_WITH_ROS)
   find_package(vision_msgs QUIET)
+  find_package(jsk_recognition_msgs QUIET)
 endif()
 ogr3mot_component(VISION_MSGS "the vision_msgs/Detection3DArray adapter nodelet (vision_msgs 0.0.x)"
                   OGR3MOT_WITH_ROS vision_msgs_FOUND)
+ogr3mot_component(JSK "the jsk_recognition_msgs/BoundingBoxArray adapter nodelets (in and out)"
+                  OGR3MOT_WITH_ROS jsk_recognition_msgs_FOUND)
 set(OGR3MOT_WITH_CUDA OFF)
 if(OGR3MOT_WITH_TORCH AND (TARGET torch_cuda OR TORCH_CUDA_LIBRARIES))
   set(OGR3MOT_WITH_CUDA ON)
@@ -215,6 +218,7 @@ if(OGR3MOT_WITH_ROS)
     nodelets/bev_image.cpp
     nodelets/bev_image_nodelet.cpp
     nodelets/detection_filter.cpp
+    nodelets/adapter_counts.cpp
     nodelets/detection_filter_nodelet.cpp
     nodelets/label_map.cpp
     nodelets/marker_nodelet.cpp
@@ -228,15 +232,23 @@ if(OGR3MOT_WITH_ROS)
   add_dependencies(ogr3mot_nodelets ${PROJECT_NAME}_generate_messages_cpp)
   target_compile_options(ogr3mot_nodelets PRIVATE -Wall -Wextra)
 
+  # An adapter library per optional message package (nodelet_plugins.xml names each library).
+  function(ogr3mot_adapter_library target package)
+    add_library(${target} ${ARGN})
+    target_include_directories(${target} PRIVATE ${${package}_INCLUDE_DIRS})
+    target_link_libraries(${target} ogr3mot_nodelets ${${package}_LIBRARIES})
+    add_dependencies(${target} ${${package}_EXPORTED_TARGETS})
+    target_compile_options(${target} PRIVATE -Wall -Wextra)
+  endfunction()
   if(OGR3MOT_WITH_VISION_MSGS)
-    add_library(ogr3mot_vision_msgs_adapter
-      nodelets/vision_msgs_adapter.cpp
-      nodelets/vision_msgs_adapter_nodelet.cpp)
-    target_include_directories(ogr3mot_vision_msgs_adapter PRIVATE ${vision_msgs_INCLUDE_DIRS})
-    target_link_libraries(ogr3mot_vision_msgs_adapter ogr3mot_nodelets ${vision_msgs_LIBRARIES})
-    add_dependencies(ogr3mot_vision_msgs_adapter ${vision_msgs_EXPORTED_TARGETS})
-    target_compile_options(ogr3mot_vision_msgs_adapter PRIVATE -Wall -Wextra)
+    ogr3mot_adapter_library(ogr3mot_vision_msgs_adapter vision_msgs
+      nodelets/vision_msgs_converter.cpp nodelets/vision_msgs_nodelets.cpp)
     list(APPEND ogr3mot_installed ogr3mot_vision_msgs_adapter)
+  endif()
+  if(OGR3MOT_WITH_JSK)
+    ogr3mot_adapter_library(ogr3mot_jsk_adapters jsk_recognition_msgs
+      nodelets/jsk_boxes_converter.cpp nodelets/jsk_track_boxes.cpp nodelets/jsk_nodelets.cpp)
+    list(APPEND ogr3mot_installed ogr3mot_jsk_adapters)
   endif()
 
   add_executable(ogr3mot_tracker_node nodelets/tracker_node.cpp)

@@ -24,4 +24,15 @@
       <description>vision_msgs/Detection3DArray (vision_msgs 0.0.x) to ogr3mot detections, classes by a label map.</description>
     </class>
   </library>
+  <!-- Built only where jsk_recognition_msgs is found (CMake component JSK). -->
+  <library path="lib/libogr3mot_jsk_adapters">
+    <class name="ogr3mot/JskBoxesAdapterNodelet" type="ogr3mot::ros::JskBoxesAdapterNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>jsk_recognition_msgs/BoundingBoxArray to ogr3mot detections, classes by a label map.</description>
+    </class>
+    <class name="ogr3mot/JskTrackBoxesNodelet" type="ogr3mot::ros::JskTrackBoxesNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>Tracks to jsk_recognition_msgs/BoundingBoxArray (value = score, label = class index).</description>
+    </class>
+  </library>
 </class_libraries>

@@ -33,9 +33,10 @@
   <depend>nlohmann-json-dev</depend>
   <depend>libtorch-dev</depend>
 
-  <!-- Optional: the vision_msgs adapter nodelet is built where vision_msgs is found (listed so
-       that catkin builds a vision_msgs of the same workspace first). -->
+  <!-- Optional: each adapter nodelet is built where its message package is found (listed so
+       that catkin builds one of the same workspace first). -->
   <build_depend>vision_msgs</build_depend>
+  <build_depend>jsk_recognition_msgs</build_depend>
   <build_depend>message_generation</build_depend>
   <build_export_depend>message_runtime</build_export_depend>
   <exec_depend>message_runtime</exec_depend>

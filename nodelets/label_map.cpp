@@ -1,5 +1,6 @@
 #include "label_map.h"
 
+#include <ros/package.h>
 #include <yaml-cpp/yaml.h>
 
 #include <stdexcept>
@@ -38,6 +39,12 @@ LabelMap LabelMap::fromFile(const std::string& path) {
     }
   }
   return map;
+}
+
+LabelMap LabelMap::fromParameter(const ::ros::NodeHandle& pnh, const std::string& shipped) {
+  std::string path;
+  pnh.param<std::string>("label_map", path, ::ros::package::getPath("ogr3mot") + "/" + shipped);
+  return fromFile(path);
 }
 
 LabelMap::Entry LabelMap::lookup(const std::string& label) const {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <ros/ros.h>
+
 #include <map>
 #include <optional>
 #include <string>
@@ -25,6 +27,9 @@ class LabelMap {
   };
 
   static LabelMap fromFile(const std::string& path);
+  // The file named by the private parameter ~label_map, by default the package's
+  // `shipped` (a path relative to the ogr3mot package).
+  static LabelMap fromParameter(const ::ros::NodeHandle& pnh, const std::string& shipped);
 
   Entry lookup(const std::string& label) const;
   std::size_t size() const { return labels_.size(); }

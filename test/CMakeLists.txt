@@ -73,11 +73,20 @@ add_rostest_gtest(test_detection_filter_ros ros/detection_filter.test ros/test_d
 target_link_libraries(test_detection_filter_ros ${catkin_LIBRARIES})
 add_dependencies(test_detection_filter_ros ${PROJECT_NAME}_generate_messages_cpp ogr3mot_nodelets)
 
+# The adapters of optional message packages (test/msgs builds stand-ins where Debian has none).
+function(ogr3mot_adapter_rostest target launch source package adapter)
+  add_rostest_gtest(${target} ${launch} ${source})
+  target_include_directories(${target} PRIVATE ${${package}_INCLUDE_DIRS})
+  target_link_libraries(${target} ogr3mot_nodelets ${catkin_LIBRARIES} ${${package}_LIBRARIES})
+  add_dependencies(${target} ${adapter})
+endfunction()
 if(OGR3MOT_WITH_VISION_MSGS)
-  add_rostest_gtest(test_vision_msgs_adapter_ros ros/vision_msgs_adapter.test ros/test_vision_msgs_adapter.cpp)
-  target_include_directories(test_vision_msgs_adapter_ros PRIVATE ${vision_msgs_INCLUDE_DIRS})
-  target_link_libraries(test_vision_msgs_adapter_ros ogr3mot_nodelets ${catkin_LIBRARIES} ${vision_msgs_LIBRARIES})
-  add_dependencies(test_vision_msgs_adapter_ros ogr3mot_vision_msgs_adapter)
+  ogr3mot_adapter_rostest(test_vision_msgs_adapter_ros ros/vision_msgs_adapter.test
+    ros/test_vision_msgs_adapter.cpp vision_msgs ogr3mot_vision_msgs_adapter)
+endif()
+if(OGR3MOT_WITH_JSK)
+  ogr3mot_adapter_rostest(test_jsk_adapters_ros ros/jsk_adapters.test ros/test_jsk_adapters.cpp
+    jsk_recognition_msgs ogr3mot_jsk_adapters)
 endif()
 
 add_rostest_gtest(test_tracker_pipeline_ros ros/tracker_pipeline.test ros/test_tracker_pipeline.cpp)

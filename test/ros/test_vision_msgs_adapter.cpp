@@ -1,27 +1,26 @@
 // The vision_msgs adapter nodelet in a real manager: its message types are the real package's
 // (MD5), a detection is converted field by field, and what it cannot convert is counted and
 // logged; and the label map's own checks.
-#include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
-#include <rosgraph_msgs/Log.h>
 #include <vision_msgs/Detection3DArray.h>
 
 #include <boost/make_shared.hpp>
 #include <cmath>
 #include <fstream>
-#include <map>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "../../nodelets/label_map.h"
-#include "../../nodelets/messages.h"  // first among this package's headers: see messages.h
+#include "../../nodelets/messages.h"
+#include "adapter_test_support.h"
 #include "ros_test_support.h"
 
 namespace {
 
+using ogr3mot::test::latestStatus;
+using ogr3mot::test::logged;
 using ogr3mot::test::waitFor;
 
 // vision_msgs 0.0.x as released for ROS Noetic. The value is in the roslisp code generated from
@@ -52,36 +51,6 @@ vision_msgs::Detection3D box(double x, double yaw,
   return d;
 }
 
-template <typename Message>
-class Received {
- public:
-  void on(const typename Message::ConstPtr& message) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    messages_.push_back(message);
-  }
-  std::vector<typename Message::ConstPtr> all() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return messages_;
-  }
-
- private:
-  std::mutex mutex_;
-  std::vector<typename Message::ConstPtr> messages_;
-};
-
-std::map<std::string, std::string> adapterDiagnostics(
-    Received<diagnostic_msgs::DiagnosticArray>& diagnostics) {
-  std::map<std::string, std::string> values;
-  for (const auto& array : diagnostics.all()) {
-    for (const auto& status : array->status) {
-      if (status.name.find("vision_msgs adapter") == std::string::npos) continue;
-      values.clear();
-      for (const auto& value : status.values) values[value.key] = value.value;
-    }
-  }
-  return values;
-}
-
 }  // namespace
 
 TEST(VisionMsgsAdapter, MessageTypesAreTheNoeticPackages) {
@@ -92,18 +61,8 @@ TEST(VisionMsgsAdapter, MessageTypesAreTheNoeticPackages) {
 }
 
 TEST(VisionMsgsAdapter, ConvertsFieldByFieldAndCountsWhatItCannot) {
-  ros::NodeHandle nh;
-  Received<ogr3mot::Detection3DArray> converted;
-  Received<diagnostic_msgs::DiagnosticArray> diagnostics;
-  Received<rosgraph_msgs::Log> log;
-  ros::Subscriber out =
-      nh.subscribe("/ogr3mot_detections", 10, &decltype(converted)::on, &converted);
-  ros::Subscriber diag =
-      nh.subscribe("/diagnostics", 100, &decltype(diagnostics)::on, &diagnostics);
-  ros::Subscriber rosout = nh.subscribe("/rosout", 100, &decltype(log)::on, &log);
-  ros::Publisher in = nh.advertise<vision_msgs::Detection3DArray>("/vision_detections", 10);
-  ASSERT_TRUE(
-      waitFor([&] { return in.getNumSubscribers() > 0 && out.getNumPublishers() > 0; }, 30.0));
+  ogr3mot::test::InputAdapterProbe<vision_msgs::Detection3DArray> probe("/vision_detections");
+  ASSERT_TRUE(waitFor([&] { return probe.connected(); }, 30.0));
 
   auto message = boost::make_shared<vision_msgs::Detection3DArray>();
   message->header.stamp = ros::Time(1234.5);
@@ -113,10 +72,10 @@ TEST(VisionMsgsAdapter, ConvertsFieldByFieldAndCountsWhatItCannot) {
   message->detections.push_back(box(20.0, 0.0, {hypothesis(5, 0.9)}));  // ignored by the map
   message->detections.push_back(box(30.0, 0.0, {hypothesis(9, 0.9)}));  // not in the map
   message->detections.push_back(box(40.0, 0.0, {}));                    // no hypothesis
-  in.publish(message);
+  probe.input.publish(message);
 
-  ASSERT_TRUE(waitFor([&] { return !converted.all().empty(); }, 10.0));
-  const ogr3mot::Detection3DArray& result = *converted.all().front();
+  ASSERT_TRUE(waitFor([&] { return !probe.converted.all().empty(); }, 10.0));
+  const ogr3mot::Detection3DArray& result = *probe.converted.all().front();
   EXPECT_EQ(result.header.stamp, message->header.stamp);
   EXPECT_EQ(result.header.frame_id, "lidar");
   ASSERT_EQ(result.detections.size(), 1U);
@@ -130,21 +89,16 @@ TEST(VisionMsgsAdapter, ConvertsFieldByFieldAndCountsWhatItCannot) {
   EXPECT_DOUBLE_EQ(car.size.z, 1.55);
   EXPECT_FALSE(car.has_velocity);
 
-  ASSERT_TRUE(waitFor([&] { return adapterDiagnostics(diagnostics).count("arrays") > 0; }, 10.0));
-  const auto counts = adapterDiagnostics(diagnostics);
+  ASSERT_TRUE(waitFor(
+      [&] { return latestStatus(probe.diagnostics, "vision_msgs adapter").count("arrays") > 0; },
+      10.0));
+  const auto counts = latestStatus(probe.diagnostics, "vision_msgs adapter");
   EXPECT_EQ(counts.at("detections forwarded"), "1");
   EXPECT_EQ(counts.at("dropped: ignored label"), "1");
   EXPECT_EQ(counts.at("dropped: unmapped label"), "1");
   EXPECT_EQ(counts.at("dropped: no hypothesis"), "1");
   EXPECT_EQ(counts.at("unmapped labels"), "9: 1");
-  EXPECT_TRUE(waitFor(
-      [&] {
-        for (const auto& line : log.all()) {
-          if (line->msg.find("label '9' is not in the label map") != std::string::npos) return true;
-        }
-        return false;
-      },
-      10.0))
+  EXPECT_TRUE(waitFor([&] { return logged(probe.log, "label '9' is not in the label map"); }, 10.0))
       << "the unmapped label was not logged with its text";
 }
 

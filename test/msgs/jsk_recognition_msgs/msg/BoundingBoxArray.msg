@@ -1,0 +1,3 @@
+# A list of boxes.
+Header header
+BoundingBox[] boxes
