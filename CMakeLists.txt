@@ -37,7 +37,8 @@ endmacro()
 if(OGR3MOT_WITH_ROS)
   find_package(catkin REQUIRED COMPONENTS
     roscpp nodelet pluginlib std_msgs geometry_msgs visualization_msgs diagnostic_updater
-    message_filters std_srvs tf2 tf2_ros tf2_eigen roslib message_generation cv_bridge sensor_msgs)
+    message_filters std_srvs tf2 tf2_ros tf2_eigen roslib message_generation cv_bridge sensor_msgs
+    dynamic_reconfigure)
 endif()
 find_package(Eigen3 QUIET)
 find_package(PCL QUIET COMPONENTS common kdtree search)
@@ -88,10 +89,12 @@ if(OGR3MOT_WITH_ROS)
     Track3D.msg
     Track3DArray.msg)
   generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+  generate_dynamic_reconfigure_options(cfg/TrackerTuning.cfg)
   catkin_package(
     INCLUDE_DIRS include
     LIBRARIES ogr3mot_base ogr3mot_core ogr3mot_torch ogr3mot_pipeline ogr3mot_bev
     CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs sensor_msgs visualization_msgs message_runtime
+                   dynamic_reconfigure
     DEPENDS EIGEN3 PCL)
   set(OGR3MOT_LIB_DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
   set(OGR3MOT_BIN_DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -229,7 +232,7 @@ if(OGR3MOT_WITH_ROS)
   target_include_directories(ogr3mot_nodelets PUBLIC ${catkin_INCLUDE_DIRS})
   target_link_libraries(ogr3mot_nodelets ogr3mot_pipeline ogr3mot_bev ${catkin_LIBRARIES}
     yaml-cpp Threads::Threads)
-  add_dependencies(ogr3mot_nodelets ${PROJECT_NAME}_generate_messages_cpp)
+  add_dependencies(ogr3mot_nodelets ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
   target_compile_options(ogr3mot_nodelets PRIVATE -Wall -Wextra)
 
   # An adapter library per optional message package (nodelet_plugins.xml names each library).

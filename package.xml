@@ -22,6 +22,7 @@
   <depend>cv_bridge</depend>
   <depend>libopencv-dev</depend>
   <depend>diagnostic_updater</depend>
+  <depend>dynamic_reconfigure</depend>
   <depend>message_filters</depend>
   <depend>std_srvs</depend>
   <depend>tf2</depend>

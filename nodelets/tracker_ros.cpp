@@ -44,6 +44,21 @@ TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   ROS_INFO("ogr3mot tracker: classifier %s, fixed frame '%s', T = %zu", config_.classifier.c_str(),
            fixed_frame_.c_str(), config_.tracker.window_frames);
 
+  tuning_ = tracker_->liveTuning();
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<ogr3mot::TrackerTuningConfig>>(
+      reconfigure_mutex_, pnh_);
+  // The server starts at the .cfg defaults (or values left on the parameter server): the YAML's
+  // values go in before the callback, which then sees them first.
+  ogr3mot::TrackerTuningConfig start;
+  start.node_threshold = tuning_.node_threshold;
+  start.edge_threshold = tuning_.edge_threshold;
+  start.min_score = tuning_.min_score;
+  start.max_time_since_update = tuning_.max_time_since_update;
+  reconfigure_->updateConfig(start);
+  reconfigure_->setCallback([this](const ogr3mot::TrackerTuningConfig& request, std::uint32_t) {
+    onReconfigure(request);
+  });
+
   publisher_ = nh_.advertise<ogr3mot::Track3DArray>("tracks", 10);
   reset_service_ = pnh_.advertiseService("reset", &TrackerRos::onReset, this);
   diagnostics_.setHardwareID("ogr3mot_tracker");
@@ -94,6 +109,7 @@ void TrackerRos::stopCallbacks() {
   expiry_timer_.stop();
   diagnostics_timer_.stop();
   reset_service_.shutdown();
+  reconfigure_.reset();  // its service and callback
 }
 
 void TrackerRos::countDrop(const std::string& reason) {
@@ -166,6 +182,10 @@ void TrackerRos::workerLoop() {
       if (stop_) return;
       std::swap(message, pending_);
       std::swap(reset, reset_requested_);
+      if (message && pending_tuning_) {
+        applyTuning(*pending_tuning_);
+        pending_tuning_.reset();
+      }
     }
     if (reset) {
       tracker_->reset();
@@ -173,6 +193,35 @@ void TrackerRos::workerLoop() {
     }
     if (message) process(message);
   }
+}
+
+void TrackerRos::onReconfigure(const ogr3mot::TrackerTuningConfig& request) {
+  LiveTuning tuning;
+  tuning.node_threshold = static_cast<float>(request.node_threshold);
+  tuning.edge_threshold = static_cast<float>(request.edge_threshold);
+  tuning.min_score = request.min_score;
+  tuning.max_time_since_update = request.max_time_since_update;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  pending_tuning_ = tuning;
+}
+
+// Worker thread, mutex_ held: between two frames.
+void TrackerRos::applyTuning(const LiveTuning& tuning) {
+  try {
+    tracker_->retune(tuning);
+  } catch (const std::invalid_argument& error) {  // the .cfg's ranges are the tracker's
+    ROS_ERROR("ogr3mot tracker: reconfigure refused: %s", error.what());
+    return;
+  }
+  config_.tracker.updater.node_threshold = tuning.node_threshold;
+  config_.tracker.updater.edge_threshold = tuning.edge_threshold;
+  config_.tracker.updater.max_time_since_update = tuning.max_time_since_update;
+  config_.tracker.validator.min_score = tuning.min_score;  // kept by a heuristic fallback
+  tuning_ = tuning;
+  ROS_INFO(
+      "ogr3mot tracker: node threshold %.3f, edge threshold %.3f, min score %.3f, max time "
+      "since update %.2f s from the next frame on",
+      tuning.node_threshold, tuning.edge_threshold, tuning.min_score, tuning.max_time_since_update);
 }
 
 void TrackerRos::process(const ogr3mot::Detection3DArray::ConstPtr& message) {
@@ -311,6 +360,10 @@ void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("tracker resets (time jumped back)", tracker_counters_.resets);
   status.add("invalid classifier scores (set to 0)", tracker_counters_.invalid_scores);
   status.add("edges over budget", tracker_counters_.edges_over_budget);
+  status.add("node threshold", tuning_.node_threshold);
+  status.add("edge threshold", tuning_.edge_threshold);
+  status.add("min score", tuning_.min_score);
+  status.add("max time since update (s)", tuning_.max_time_since_update);
   status.add("detections without velocity (config uses velocity)",
              tracker_counters_.detections_without_velocity);
   // The whole process's malloc heap (the manager's other nodelets included): a soak test reads

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
 #include <message_filters/subscriber.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
@@ -8,10 +9,12 @@
 #include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <boost/thread/recursive_mutex.hpp>
 #include <condition_variable>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -32,6 +35,8 @@ namespace ogr3mot::ros {
 //   ~tf_timeout (0.2 s)    how long (wall time) detections may wait for their transform
 //   ~tf_queue_size (5)     detections waiting for their transform; the oldest is dropped beyond
 //   ~deadline (0.1 s)      end-to-end latency budget reported by the diagnostics
+//   dynamic_reconfigure (cfg/TrackerTuning.cfg): node/edge thresholds, min score and termination
+//   time, starting from the YAML's values, applied by the worker between two frames.
 // Every input message yields one output message or one counted drop reason. Work runs on its own
 // thread behind a queue of one: when tracking is slower than the input, the waiting message is
 // replaced by the newer one and counted as dropped. A frame whose tracking throws (a model error,
@@ -60,6 +65,8 @@ class TrackerRos {
   void track(const ogr3mot::Detection3DArray::ConstPtr& message,
              const Eigen::Isometry3d& fixed_from_sensor);
   void onTrackerError(const std::string& what);
+  void onReconfigure(const ogr3mot::TrackerTuningConfig& request);
+  void applyTuning(const LiveTuning& tuning);
   void stopCallbacks();
 
   ::ros::NodeHandle nh_;
@@ -82,6 +89,8 @@ class TrackerRos {
   std::map<const void*, ::ros::WallTime> waiting_;
   bool stop_ = false;
   bool reset_requested_ = false;
+  std::optional<LiveTuning> pending_tuning_;  // from dynamic_reconfigure, for the next frame
+  LiveTuning tuning_;                         // in force (diagnostics)
   std::uint64_t received_ = 0;
   std::uint64_t published_ = 0;
   std::map<std::string, std::uint64_t> drops_;
@@ -105,6 +114,8 @@ class TrackerRos {
   ::ros::ServiceServer reset_service_;
   diagnostic_updater::Updater diagnostics_;
   ::ros::Timer diagnostics_timer_;
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<ogr3mot::TrackerTuningConfig>> reconfigure_;
   ::ros::WallTimer expiry_timer_;
 
   std::thread worker_;  // last: starts after everything it uses exists

@@ -40,7 +40,7 @@ apt_packages=(
   libtf2-ros-dev python3-tf2-ros libtf2-geometry-msgs-dev libtf2-eigen-dev libmessage-filters-dev
   libpcl-conversions-dev libpcl-dev libeigen3-dev libopencv-dev libcv-bridge-dev
   libgtest-dev googletest libgmock-dev
-  libdiagnostic-updater-dev python3-dynamic-reconfigure
+  libdiagnostic-updater-dev python3-dynamic-reconfigure libdynamic-reconfigure-config-init-mutex-dev
   libvisualization-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-srvs-dev
   libtorch-dev python3-torch pybind11-dev python3-pybind11
   libopenblas0-pthread  # else Debian's torch multiplies with the reference BLAS (measured 3x slower)

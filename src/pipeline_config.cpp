@@ -183,7 +183,8 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   root.readInRange<std::size_t>("window_frames", tracker.window_frames, 1, 12);
   root.readInRange("reset_on_jump_back", tracker.reset_on_jump_back, 0.0, 3600.0);
   root.read("output_coasting_tracks", tracker.output_coasting_tracks);
-  root.readInRange("min_score", tracker.validator.min_score, 0.0, 1.0);
+  root.readInRange("min_score", tracker.validator.min_score, kThresholdRange.low,
+                   kThresholdRange.high);
   root.read("classifier", config.classifier);
   root.read("model_path", config.model_path);
   root.read("device", config.device);
@@ -209,11 +210,14 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   graph.finish();
 
   Section updater = root.child("updater");
-  updater.readInRange("node_threshold", tracker.updater.node_threshold, 0.0F, 1.0F);
-  updater.readInRange("edge_threshold", tracker.updater.edge_threshold, 0.0F, 1.0F);
+  const auto low = static_cast<float>(kThresholdRange.low);
+  const auto high = static_cast<float>(kThresholdRange.high);
+  updater.readInRange("node_threshold", tracker.updater.node_threshold, low, high);
+  updater.readInRange("edge_threshold", tracker.updater.edge_threshold, low, high);
   updater.readInRange("birth_threshold", tracker.updater.birth_threshold, 0.0F, 1.0F);
   updater.read("output_preliminary", tracker.updater.output_preliminary);
-  updater.readInRange("max_time_since_update", tracker.updater.max_time_since_update, 1e-3, 60.0);
+  updater.readInRange("max_time_since_update", tracker.updater.max_time_since_update,
+                      kMaxTimeSinceUpdateRange.low, kMaxTimeSinceUpdateRange.high);
   updater.readInRange<std::size_t>("max_candidates_per_frame",
                                    tracker.updater.max_candidates_per_frame, 1, 8);
   updater.read("seed", tracker.updater.seed);

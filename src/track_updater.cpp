@@ -23,6 +23,13 @@ std::vector<std::int64_t> slotStarts(const TrackingGraph& graph) {
 TrackUpdater::TrackUpdater(TrackUpdaterConfig config)
     : config_(std::move(config)), bank_(config_.kalman), rng_(config_.seed) {}
 
+void TrackUpdater::setThresholds(float node_threshold, float edge_threshold,
+                                 double max_time_since_update) {
+  config_.node_threshold = node_threshold;
+  config_.edge_threshold = edge_threshold;
+  config_.max_time_since_update = max_time_since_update;
+}
+
 void TrackUpdater::reset() {
   bank_.clear();
   records_.clear();

@@ -43,6 +43,32 @@ void Tracker::reset() {
   has_last_ = false;
 }
 
+LiveTuning Tracker::liveTuning() const {
+  const TrackUpdaterConfig& updater = updater_.config();
+  return {updater.node_threshold, updater.edge_threshold, validator_.config().min_score,
+          updater.max_time_since_update};
+}
+
+void Tracker::retune(const LiveTuning& tuning) {
+  const auto check = [](const char* name, double value, TuningRange range) {
+    if (!(value >= range.low && value <= range.high)) {
+      std::ostringstream message;
+      message << name << " = " << value << " is outside [" << range.low << ", " << range.high
+              << "]";
+      throw std::invalid_argument(message.str());
+    }
+  };
+  check("node_threshold", tuning.node_threshold, kThresholdRange);
+  check("edge_threshold", tuning.edge_threshold, kThresholdRange);
+  check("min_score", tuning.min_score, kThresholdRange);
+  check("max_time_since_update", tuning.max_time_since_update, kMaxTimeSinceUpdateRange);
+  updater_.setThresholds(tuning.node_threshold, tuning.edge_threshold,
+                         tuning.max_time_since_update);
+  validator_.setMinScore(tuning.min_score);
+  config_.updater = updater_.config();
+  config_.validator = validator_.config();
+}
+
 void Tracker::replaceClassifier(std::unique_ptr<Classifier> classifier) {
   classifier_ = std::move(classifier);
 }

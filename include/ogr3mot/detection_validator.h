@@ -65,6 +65,7 @@ class DetectionValidator {
                      const Eigen::Vector3d& ego = Eigen::Vector3d::Zero()) const;
 
   const DetectionValidatorConfig& config() const { return config_; }
+  void setMinScore(double min_score) { config_.min_score = min_score; }
 
  private:
   DetectionValidatorConfig config_;

@@ -71,6 +71,9 @@ class TrackUpdater {
   void apply(const TrackingGraph& graph, const GraphScores& scores, const FrameWindow& window);
 
   void reset();
+  // New activity thresholds and termination time from the next step on (ranges: the caller's).
+  void setThresholds(float node_threshold, float edge_threshold, double max_time_since_update);
+  const TrackUpdaterConfig& config() const { return config_; }
 
   const std::vector<TrackRecord>& tracks() const { return records_; }
   const KalmanBank& bank() const { return bank_; }

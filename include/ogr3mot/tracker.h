@@ -61,6 +61,22 @@ struct TrackerCounters {
   RejectionCounter detections;  // detections dropped by the validator, by reason
 };
 
+// The thresholds a vehicle tunes while running (the nodelet's dynamic_reconfigure), applied from
+// the next frame on. Their ranges are the config loader's (pipeline_config.cpp) and the .cfg's
+// (cfg/TrackerTuning.cfg, compared in a test).
+struct LiveTuning {
+  float node_threshold = 0.5F;         // updater.node_threshold
+  float edge_threshold = 0.5F;         // updater.edge_threshold
+  double min_score = 0.0;              // min_score
+  double max_time_since_update = 1.5;  // updater.max_time_since_update (s)
+};
+struct TuningRange {
+  double low;
+  double high;
+};
+inline constexpr TuningRange kThresholdRange{0.0, 1.0};             // node, edge, min_score
+inline constexpr TuningRange kMaxTimeSinceUpdateRange{1e-3, 60.0};  // s
+
 // One online tracking step per frame (docs/architecture.md): predict, window, graph, classify,
 // update.
 class Tracker {
@@ -75,6 +91,10 @@ class Tracker {
   // Another classifier from the next frame on (the nodelet's fallback after model errors); the
   // tracks, counters and id counter stay.
   void replaceClassifier(std::unique_ptr<Classifier> classifier);
+
+  LiveTuning liveTuning() const;
+  // Throws std::invalid_argument (naming the value) for a value outside its range.
+  void retune(const LiveTuning& tuning);
 
   const TrackerCounters& counters() const { return counters_; }
   const StageTimes& stageTimes() const { return times_; }

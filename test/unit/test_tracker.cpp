@@ -363,6 +363,52 @@ TEST(Tracker, DetectionsWithoutVelocityUnderAVelocityConfigAreTrackedCountedAndW
   EXPECT_TRUE(quiet.warnings.empty());
 }
 
+// Every node and edge at one probability.
+class ConstantClassifier : public Classifier {
+ public:
+  explicit ConstantClassifier(float probability) : probability_(probability) {}
+  using Classifier::classify;
+  void classify(const TrackingGraph& graph, GraphScores& scores) override {
+    scores.detection.assign(graph.numDetections(), probability_);
+    scores.detection_edge.assign(graph.numDetectionEdges(), probability_);
+    scores.track_edge.assign(graph.numTrackEdges(), probability_);
+  }
+
+ private:
+  float probability_;
+};
+
+TEST(Tracker, RetuningAppliesFromTheNextFrameAndRefusesValuesOutsideTheConfigRanges) {
+  SilentSink sink;
+  TrackerConfig config = config2Hz();
+  config.updater.node_threshold = 0.5F;
+  config.validator.min_score = 0.1;
+  Tracker tracker(config, std::make_unique<ConstantClassifier>(0.6F), sink);
+  EXPECT_FLOAT_EQ(tracker.liveTuning().node_threshold, 0.5F);
+  EXPECT_DOUBLE_EQ(tracker.liveTuning().min_score, 0.1);
+  tracker.step(makeFrame(0.0, {car(0.0, 0.0, 1)}));
+  tracker.step(makeFrame(0.5, {car(1.0, 0.0, 1)}));
+  ASSERT_EQ(tracker.tracks().size(), 1u);  // 0.6 >= 0.5: a track
+
+  LiveTuning strict = tracker.liveTuning();
+  strict.node_threshold = 0.7F;
+  strict.edge_threshold = 0.55F;  // the running track's edges (0.6) stay active
+  tracker.retune(strict);
+  EXPECT_FLOAT_EQ(tracker.liveTuning().edge_threshold, 0.55F);
+  tracker.step(makeFrame(1.0, {car(2.0, 0.0, 1), car(20.0, 0.0, 2)}));
+  tracker.step(makeFrame(1.5, {car(3.0, 0.0, 1), car(21.0, 0.0, 2)}));
+  ASSERT_EQ(tracker.tracks().size(), 1u);  // 0.6 < 0.7: the new object starts no track
+  EXPECT_EQ(tracker.tracks()[0].id, 1u);
+
+  LiveTuning above = strict;
+  above.node_threshold = 1.5F;
+  EXPECT_THROW(tracker.retune(above), std::invalid_argument);
+  LiveTuning too_short = strict;
+  too_short.max_time_since_update = 0.0;
+  EXPECT_THROW(tracker.retune(too_short), std::invalid_argument);
+  EXPECT_FLOAT_EQ(tracker.liveTuning().node_threshold, 0.7F);  // unchanged by a refusal
+}
+
 TEST(Tracker, StageTimesAreAccumulatedPerFrame) {
   SilentSink sink;
   Tracker tracker(config2Hz(), std::make_unique<OracleClassifier>(), sink);
