@@ -4,6 +4,8 @@
   <arg name="detections" default="detections" doc="input ogr3mot/Detection3DArray topic"/>
   <arg name="tracks" default="tracks" doc="output ogr3mot/Track3DArray topic"/>
   <arg name="fixed_frame" default="odom" doc="tracking frame (detections are moved into it with tf2)"/>
+  <arg name="output_frame" default="" doc="when set (e.g. base_link): the tracks also in this frame, on local_tracks"/>
+  <arg name="local_tracks" default="local_tracks" doc="output ogr3mot/Track3DArray topic in output_frame"/>
   <arg name="config" default="$(find ogr3mot)/config/tracker.yaml" doc="pipeline YAML (docs/parameters.md)"/>
   <!-- Empty: the config's own value. Given: it overrides the config's key of the same name. -->
   <arg name="classifier" default="" doc="heuristic | nmp (default: the config's 'classifier')"/>
@@ -12,8 +14,10 @@
   <node pkg="ogr3mot" type="ogr3mot_tracker_node" name="ogr3mot_tracker" output="screen">
     <remap from="detections" to="$(arg detections)"/>
     <remap from="tracks" to="$(arg tracks)"/>
+    <remap from="local_tracks" to="$(arg local_tracks)"/>
     <param name="config_file" value="$(arg config)"/>
     <param name="fixed_frame" value="$(arg fixed_frame)"/>
+    <param name="output_frame" value="$(arg output_frame)"/>
     <param if="$(eval classifier != '')" name="classifier" value="$(arg classifier)"/>
     <param if="$(eval model != '')" name="model_path" value="$(arg model)"/>
     <param if="$(eval device != '')" name="device" value="$(arg device)"/>

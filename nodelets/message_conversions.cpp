@@ -57,4 +57,38 @@ ogr3mot::Track3D toTrackMessage(const Track& track) {
   return message;
 }
 
+ogr3mot::Track3D transformTrack(const ogr3mot::Track3D& track,
+                                const Eigen::Isometry3d& target_from_source) {
+  ogr3mot::Track3D moved = track;
+  const Eigen::Matrix3d rotation = target_from_source.rotation();
+  const Eigen::Vector3d position =
+      target_from_source *
+      Eigen::Vector3d(track.pose.position.x, track.pose.position.y, track.pose.position.z);
+  moved.pose.position.x = position.x();
+  moved.pose.position.y = position.y();
+  moved.pose.position.z = position.z();
+  const Eigen::Quaterniond orientation =
+      Eigen::Quaterniond(rotation) *
+      Eigen::Quaterniond(track.pose.orientation.w, track.pose.orientation.x,
+                         track.pose.orientation.y, track.pose.orientation.z);
+  moved.pose.orientation.w = orientation.w();
+  moved.pose.orientation.x = orientation.x();
+  moved.pose.orientation.y = orientation.y();
+  moved.pose.orientation.z = orientation.z();
+  const Eigen::Vector3d velocity =
+      rotation * Eigen::Vector3d(track.velocity.x, track.velocity.y, track.velocity.z);
+  moved.velocity.x = velocity.x();
+  moved.velocity.y = velocity.y();
+  moved.velocity.z = velocity.z();
+  const auto rotate = [&](const auto& in, auto& out) {
+    const Eigen::Matrix3d covariance =
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(in.data());
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(out.data()) =
+        rotation * covariance * rotation.transpose();
+  };
+  rotate(track.position_covariance, moved.position_covariance);
+  rotate(track.velocity_covariance, moved.velocity_covariance);
+  return moved;
+}
+
 }  // namespace ogr3mot::ros

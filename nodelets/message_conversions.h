@@ -24,4 +24,10 @@ ConvertedDetection toCoreDetection(
 // Core track -> message (box conventions of msg/Track3D.msg).
 ogr3mot::Track3D toTrackMessage(const Track& track);
 
+// A track message moved into another frame by target_from_source: position and heading
+// (orientation), velocity and both covariances rotated (velocities stay over ground, in the
+// target frame's axes).
+ogr3mot::Track3D transformTrack(const ogr3mot::Track3D& track,
+                                const Eigen::Isometry3d& target_from_source);
+
 }  // namespace ogr3mot::ros

@@ -33,6 +33,8 @@ PipelineConfig readPipelineConfig(const ::ros::NodeHandle& pnh) {
 TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
     : nh_(nh), pnh_(pnh), log_(::ros::this_node::getName()), tf_listener_(tf_buffer_, nh) {
   pnh_.param<std::string>("fixed_frame", fixed_frame_, "odom");
+  pnh_.param<std::string>("output_frame", output_frame_, "");
+  if (output_frame_ == fixed_frame_) output_frame_.clear();  // tracks is already in it
   pnh_.param("deadline", deadline_s_, deadline_s_);
   int tf_queue_size = 5;
   pnh_.param("tf_queue_size", tf_queue_size, tf_queue_size);
@@ -60,6 +62,8 @@ TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   });
 
   publisher_ = nh_.advertise<ogr3mot::Track3DArray>("tracks", 10);
+  if (!output_frame_.empty())
+    local_publisher_ = nh_.advertise<ogr3mot::Track3DArray>("local_tracks", 10);
   reset_service_ = pnh_.advertiseService("reset", &TrackerRos::onReset, this);
   diagnostics_.setHardwareID("ogr3mot_tracker");
   diagnostics_.add("tracker", this, &TrackerRos::produceDiagnostics);
@@ -195,6 +199,28 @@ void TrackerRos::workerLoop() {
   }
 }
 
+void TrackerRos::publishInOutputFrame(const ogr3mot::Track3DArray& tracks) {
+  Eigen::Isometry3d output_from_fixed;
+  try {
+    output_from_fixed = tf2::transformToEigen(
+        tf_buffer_.lookupTransform(output_frame_, fixed_frame_, tracks.header.stamp));
+  } catch (const tf2::TransformException& error) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    ++local_tracks_failed_;
+    ROS_WARN_THROTTLE(5.0, "ogr3mot tracker: no local_tracks in '%s': %s", output_frame_.c_str(),
+                      error.what());
+    return;
+  }
+  auto local = boost::make_shared<ogr3mot::Track3DArray>();
+  local->header.stamp = tracks.header.stamp;
+  local->header.frame_id = output_frame_;
+  local->tracks.reserve(tracks.tracks.size());
+  for (const ogr3mot::Track3D& track : tracks.tracks) {
+    local->tracks.push_back(transformTrack(track, output_from_fixed));
+  }
+  local_publisher_.publish(boost::shared_ptr<const ogr3mot::Track3DArray>(std::move(local)));
+}
+
 void TrackerRos::onReconfigure(const ogr3mot::TrackerTuningConfig& request) {
   LiveTuning tuning;
   tuning.node_threshold = static_cast<float>(request.node_threshold);
@@ -299,7 +325,10 @@ void TrackerRos::track(const ogr3mot::Detection3DArray::ConstPtr& message,
     output->tracks.reserve(tracker_->tracks().size());
     for (const Track& track : tracker_->tracks()) output->tracks.push_back(toTrackMessage(track));
   }
-  if (output) publisher_.publish(boost::shared_ptr<const ogr3mot::Track3DArray>(output));
+  if (output) {
+    publisher_.publish(boost::shared_ptr<const ogr3mot::Track3DArray>(output));
+    if (!output_frame_.empty()) publishInOutputFrame(*output);
+  }
 
   const double latency = (::ros::Time::now() - message->header.stamp).toSec();
   const std::lock_guard<std::mutex> lock(mutex_);
@@ -360,6 +389,8 @@ void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("tracker resets (time jumped back)", tracker_counters_.resets);
   status.add("invalid classifier scores (set to 0)", tracker_counters_.invalid_scores);
   status.add("edges over budget", tracker_counters_.edges_over_budget);
+  if (!output_frame_.empty())
+    status.add("local_tracks not published (no transform)", local_tracks_failed_);
   status.add("node threshold", tuning_.node_threshold);
   status.add("edge threshold", tuning_.edge_threshold);
   status.add("min score", tuning_.min_score);

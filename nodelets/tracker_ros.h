@@ -35,6 +35,8 @@ namespace ogr3mot::ros {
 //   ~tf_timeout (0.2 s)    how long (wall time) detections may wait for their transform
 //   ~tf_queue_size (5)     detections waiting for their transform; the oldest is dropped beyond
 //   ~deadline (0.1 s)      end-to-end latency budget reported by the diagnostics
+//   ~output_frame ("")     when set: the tracks also on local_tracks in this frame (e.g.
+//                          base_link), at the input stamp, for planners
 //   dynamic_reconfigure (cfg/TrackerTuning.cfg): node/edge thresholds, min score and termination
 //   time, starting from the YAML's values, applied by the worker between two frames.
 // Every input message yields one output message or one counted drop reason. Work runs on its own
@@ -65,6 +67,7 @@ class TrackerRos {
   void track(const ogr3mot::Detection3DArray::ConstPtr& message,
              const Eigen::Isometry3d& fixed_from_sensor);
   void onTrackerError(const std::string& what);
+  void publishInOutputFrame(const ogr3mot::Track3DArray& tracks);
   void onReconfigure(const ogr3mot::TrackerTuningConfig& request);
   void applyTuning(const LiveTuning& tuning);
   void stopCallbacks();
@@ -72,6 +75,7 @@ class TrackerRos {
   ::ros::NodeHandle nh_;
   ::ros::NodeHandle pnh_;
   std::string fixed_frame_;
+  std::string output_frame_;  // "" : no local_tracks
   double deadline_s_ = 0.1;
   double tf_timeout_s_ = 0.2;
   RosLogSink log_;
@@ -101,6 +105,7 @@ class TrackerRos {
   double last_latency_s_ = 0.0;
   double max_latency_s_ = 0.0;
   std::uint64_t deadline_misses_ = 0;
+  std::uint64_t local_tracks_failed_ = 0;  // no transform into ~output_frame at the stamp
   std::uint64_t received_at_last_report_ = 0;
   ::ros::WallTime last_report_ = ::ros::WallTime::now();
   std::string last_error_;            // what the last failed frame threw ("" after a good frame)
@@ -111,6 +116,7 @@ class TrackerRos {
   message_filters::Subscriber<ogr3mot::Detection3DArray> subscriber_;
   std::unique_ptr<tf2_ros::MessageFilter<ogr3mot::Detection3DArray>> tf_filter_;
   ::ros::Publisher publisher_;
+  ::ros::Publisher local_publisher_;
   ::ros::ServiceServer reset_service_;
   diagnostic_updater::Updater diagnostics_;
   ::ros::Timer diagnostics_timer_;

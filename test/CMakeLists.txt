@@ -104,6 +104,8 @@ catkin_add_gtest(test_tracker_tuning ros/test_tracker_tuning.cpp)
 target_link_libraries(test_tracker_tuning ogr3mot_core ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
 add_dependencies(test_tracker_tuning ${PROJECT_NAME}_gencfg)
 add_rostest(ros/tracker_tuning.test DEPENDENCIES ogr3mot_nodelets)
+# Tracks also in a second frame (~output_frame) for planners.
+add_rostest(ros/local_tracks.test DEPENDENCIES ogr3mot_nodelets)
 # The nodelet (lockstep replay) and the offline CLI give the same tracks on the same frames.
 add_rostest(ros/cli_equality.test DEPENDENCIES ogr3mot_nodelets ogr3mot_track)
 add_rostest(ros/cli_equality_nmp.test DEPENDENCIES ogr3mot_nodelets ogr3mot_track)
