@@ -259,6 +259,13 @@ if(OGR3MOT_WITH_ROS)
   list(APPEND ogr3mot_installed ogr3mot_nodelets ogr3mot_tracker_node)
   install(FILES nodelet_plugins.xml DESTINATION ${OGR3MOT_SHARE_DESTINATION})
   install(DIRECTORY launch rviz DESTINATION ${OGR3MOT_SHARE_DESTINATION})
+  # The user-facing scripts and the bag regression check, beside the tools package they import
+  # (rosrun ogr3mot make_bag.py ..., rostest ogr3mot bag_regression.test bag:=... from install/).
+  catkin_install_python(PROGRAMS scripts/make_bag.py scripts/play_sequence.py scripts/track_bag.py
+    test/ros/bag_regression.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  install(DIRECTORY scripts/ogr3mot_tools DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+    PATTERN "__pycache__" EXCLUDE)
+  install(FILES test/ros/bag_regression.test DESTINATION ${OGR3MOT_SHARE_DESTINATION}/test/ros)
 endif()
 
 # ---- install ---------------------------------------------------------------------------------

@@ -4,12 +4,14 @@ fails when the tracks got worse than the recorded thresholds: frames answered, M
 bag's ground truth, ID switches (test/ros/bag_regression.test passes them as private params)."""
 import sys
 import unittest
+from pathlib import Path
 
-import rospkg
 import rospy
 import rostest
 
-sys.path.insert(0, rospkg.RosPack().get_path("ogr3mot") + "/scripts")
+# Installed beside ogr3mot_tools (lib/ogr3mot); in the source tree the tools are in scripts/.
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE if (HERE / "ogr3mot_tools").is_dir() else HERE.parents[1] / "scripts"))
 from ogr3mot_tools.bag_replay import LockstepPlayer, clear_mot, read_bag_frames, summary  # noqa: E402
 
 
