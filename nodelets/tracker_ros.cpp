@@ -39,6 +39,7 @@ TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   int tf_queue_size = 5;
   pnh_.param("tf_queue_size", tf_queue_size, tf_queue_size);
   pnh_.param("tf_timeout", tf_timeout_s_, tf_timeout_s_);
+  pnh_.param("input_timeout", input_timeout_s_, input_timeout_s_);
 
   config_ = readPipelineConfig(pnh_);
   tracker_ =
@@ -123,7 +124,8 @@ void TrackerRos::countDrop(const std::string& reason) {
 void TrackerRos::onArrival(const ogr3mot::Detection3DArray::ConstPtr& message) {
   const std::lock_guard<std::mutex> lock(mutex_);
   ++received_;
-  waiting_[message.get()] = ::ros::WallTime::now();
+  last_arrival_ = ::ros::WallTime::now();
+  waiting_[message.get()] = last_arrival_;
 }
 
 void TrackerRos::expireWaiting() {
@@ -169,6 +171,7 @@ bool TrackerRos::onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Respons
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     reset_requested_ = true;
+    ++service_resets_;
   }
   wake_.notify_one();
   response.success = true;
@@ -365,6 +368,9 @@ void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
                    "classifier '" + config_.classifier + "' failed: heuristic classifier running");
   } else if (!last_error_.empty()) {
     status.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "tracking failed: " + last_error_);
+  } else if (received_ > 0 && (now - last_arrival_).toSec() > input_timeout_s_) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                   "no detections for more than " + std::to_string(input_timeout_s_) + " s");
   } else if (last_latency_s_ > deadline_s_) {
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "end-to-end latency over the deadline");
   } else if (dropped > 0) {
@@ -386,7 +392,11 @@ void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("end-to-end latency (s, max)", max_latency_s_);
   status.add("deadline (s)", deadline_s_);
   status.add("deadline misses", deadline_misses_);
+  status.add("nodelet", pnh_.getNamespace());
   status.add("tracker resets (time jumped back)", tracker_counters_.resets);
+  status.add("tracker resets (service)", service_resets_);
+  status.add("seconds since the last detections",
+             received_ > 0 ? (now - last_arrival_).toSec() : 0.0);
   status.add("invalid classifier scores (set to 0)", tracker_counters_.invalid_scores);
   status.add("edges over budget", tracker_counters_.edges_over_budget);
   if (!output_frame_.empty())

@@ -35,6 +35,8 @@ namespace ogr3mot::ros {
 //   ~tf_timeout (0.2 s)    how long (wall time) detections may wait for their transform
 //   ~tf_queue_size (5)     detections waiting for their transform; the oldest is dropped beyond
 //   ~deadline (0.1 s)      end-to-end latency budget reported by the diagnostics
+//   ~input_timeout (1 s)   diagnostics WARN when no detections arrived for this long (wall
+//                          time) after the first
 //   ~output_frame ("")     when set: the tracks also on local_tracks in this frame (e.g.
 //                          base_link), at the input stamp, for planners
 //   dynamic_reconfigure (cfg/TrackerTuning.cfg): node/edge thresholds, min score and termination
@@ -78,6 +80,7 @@ class TrackerRos {
   std::string output_frame_;  // "" : no local_tracks
   double deadline_s_ = 0.1;
   double tf_timeout_s_ = 0.2;
+  double input_timeout_s_ = 1.0;
   RosLogSink log_;
   PipelineConfig config_;             // kept for the heuristic fallback
   std::unique_ptr<Tracker> tracker_;  // used by the worker thread only
@@ -96,6 +99,8 @@ class TrackerRos {
   std::optional<LiveTuning> pending_tuning_;  // from dynamic_reconfigure, for the next frame
   LiveTuning tuning_;                         // in force (diagnostics)
   std::uint64_t received_ = 0;
+  ::ros::WallTime last_arrival_;      // of the newest detections message
+  std::uint64_t service_resets_ = 0;  // ~reset calls
   std::uint64_t published_ = 0;
   std::map<std::string, std::uint64_t> drops_;
   RejectionCounter rejected_labels_;

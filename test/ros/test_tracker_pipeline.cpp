@@ -103,6 +103,17 @@ class Pipeline : public ::testing::Test {
     ros::WallDuration(0.05).sleep();
   }
 
+  // The summary message of the newest tracker status ("" before any).
+  std::string diagnosticSummary() {
+    const auto received = diagnostics_.all();
+    for (auto it = received.rbegin(); it != received.rend(); ++it) {
+      for (const auto& status : (*it)->status) {
+        if (status.name.find("tracker") != std::string::npos) return status.message;
+      }
+    }
+    return "";
+  }
+
   std::string diagnosticValue(const std::string& key) {
     const auto received = diagnostics_.all();
     for (auto it = received.rbegin(); it != received.rend(); ++it) {
@@ -219,6 +230,11 @@ TEST_F(Pipeline, EndToEnd) {
       },
       5.0));
   EXPECT_EQ(diagnosticValue("messages dropped"), "1");
+  EXPECT_EQ(diagnosticValue("tracker resets (service)"), "1");
+  EXPECT_EQ(diagnosticValue("nodelet"), "/ogr3mot_tracker");
+  // No detections for longer than ~input_timeout (1 s) after the first: the status says so.
+  EXPECT_TRUE(waitFor([&] { return diagnosticSummary().find("no detections for") == 0; }, 5.0))
+      << diagnosticSummary();
 }
 
 // Inside one process, two consumers of the tracker's output get the very object it published.
