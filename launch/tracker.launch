@@ -1,19 +1,23 @@
 <launch>
   <!-- The tracking pipeline in one nodelet manager: tracker + RViz markers (zero-copy between
        them). Detections in, tracks and markers out. -->
-  <arg name="manager" default="ogr3mot_manager"/>
+  <arg name="manager" default="ogr3mot_manager" doc="nodelet manager to start or to load into"/>
   <arg name="start_manager" default="true" doc="false: load into an existing manager"/>
   <arg name="detections" default="detections" doc="input ogr3mot/Detection3DArray topic"/>
   <arg name="tracks" default="tracks" doc="output ogr3mot/Track3DArray topic"/>
   <arg name="fixed_frame" default="odom" doc="tracking frame (detections are moved into it with tf2)"/>
   <arg name="output_frame" default="" doc="when set (e.g. base_link): the tracks also in this frame, on local_tracks"/>
   <arg name="local_tracks" default="local_tracks" doc="output ogr3mot/Track3DArray topic in output_frame"/>
+  <arg name="tf_timeout" default="0.2" doc="s (wall time) detections may wait for their transform, then dropped and counted"/>
+  <arg name="tf_queue_size" default="5" doc="detections waiting for transforms; the oldest is dropped and counted beyond"/>
+  <arg name="deadline" default="0.1" doc="s, end-to-end latency budget reported by the diagnostics"/>
+  <arg name="input_timeout" default="1.0" doc="s (wall time) without detections after the first before the diagnostics warn"/>
   <arg name="config" default="$(find ogr3mot)/config/tracker.yaml" doc="pipeline YAML (docs/parameters.md)"/>
   <!-- Empty: the config's own value. Given: it overrides the config's key of the same name. -->
   <arg name="classifier" default="" doc="heuristic | nmp (default: the config's 'classifier')"/>
   <arg name="model" default="" doc="TorchScript model for nmp (default: the config's 'model_path')"/>
   <arg name="device" default="" doc="cuda | cpu (default: the config's 'device'; cuda falls back to cpu without a GPU)"/>
-  <arg name="markers" default="true"/>
+  <arg name="markers" default="true" doc="also load the RViz marker nodelet"/>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
         output="screen"/>
@@ -26,6 +30,10 @@
     <param name="config_file" value="$(arg config)"/>
     <param name="fixed_frame" value="$(arg fixed_frame)"/>
     <param name="output_frame" value="$(arg output_frame)"/>
+    <param name="tf_timeout" value="$(arg tf_timeout)"/>
+    <param name="tf_queue_size" value="$(arg tf_queue_size)"/>
+    <param name="deadline" value="$(arg deadline)"/>
+    <param name="input_timeout" value="$(arg input_timeout)"/>
     <param if="$(eval classifier != '')" name="classifier" value="$(arg classifier)"/>
     <param if="$(eval model != '')" name="model_path" value="$(arg model)"/>
     <param if="$(eval device != '')" name="device" value="$(arg device)"/>
