@@ -48,6 +48,7 @@ TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
            fixed_frame_.c_str(), config_.tracker.window_frames);
 
   tuning_ = tracker_->liveTuning();
+  weights_digest_ = tracker_->classifierWeightsDigest();
   reconfigure_ = std::make_unique<dynamic_reconfigure::Server<ogr3mot::TrackerTuningConfig>>(
       reconfigure_mutex_, pnh_);
   // The server starts at the .cfg defaults (or values left on the parameter server): the YAML's
@@ -296,6 +297,7 @@ void TrackerRos::onTrackerError(const std::string& what) {
                      what.c_str());
   if (fall_back) {
     classifier_fallback_ = true;
+    weights_digest_ = tracker_->classifierWeightsDigest();
     ROS_ERROR(
         "ogr3mot tracker: classifier '%s' failed %d frames in a row: the heuristic "
         "classifier runs from now on",
@@ -414,6 +416,8 @@ void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("classifier",
              classifier_fallback_ ? std::string("heuristic (fallback)") : config_.classifier);
   status.add("model path", config_.model_path);
+  status.add("model weights (sha256)",
+             weights_digest_.empty() ? std::string("none") : weights_digest_);
   status.add("device", config_.device);
   if (!last_error_.empty()) status.add("last error", last_error_);
   for (std::size_t r = 0; r < kNumRejectReasons; ++r) {

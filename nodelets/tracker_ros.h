@@ -115,6 +115,7 @@ class TrackerRos {
   ::ros::WallTime last_report_ = ::ros::WallTime::now();
   std::string last_error_;            // what the last failed frame threw ("" after a good frame)
   bool classifier_fallback_ = false;  // the configured classifier failed: heuristic running
+  std::string weights_digest_;        // of the running classifier ("" : none)
 
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;

@@ -122,23 +122,25 @@ std::string weightsDigest(const torch::jit::Module& module) {
 
 // A model exported with a weights digest must still have those weights (a file damaged in
 // copying or edited by hand is refused); one exported before digests loads with a warning.
-void checkWeights(const torch::jit::Module& module, const std::string& path, LogSink& log) {
+// Returns the digest of the loaded weights.
+std::string checkWeights(const torch::jit::Module& module, const std::string& path, LogSink& log) {
   const std::string recorded = module.hasattr("weights_sha256")
                                    ? attribute<std::string>(module, path, "weights_sha256")
                                    : "";
+  const std::string actual = weightsDigest(module);
   if (recorded.empty()) {
     log.log(LogLevel::kWarn, "model '" + path +
                                  "' carries no weights digest (exported before it was "
                                  "recorded): its weights are not checked");
-    return;
+    return actual;
   }
-  const std::string actual = weightsDigest(module);
   if (actual != recorded) {
     throw ModelLoadError("model '" + path +
                          "': its weights do not match the digest recorded at export (" +
                          recorded.substr(0, 12) + "..., now " + actual.substr(0, 12) +
                          "...): the file was changed after export");
   }
+  return actual;
 }
 
 }  // namespace
@@ -197,7 +199,7 @@ NmpClassifier::NmpClassifier(const std::string& model_path, ComputeDevice device
   if (!problems.str().empty()) {
     throw ModelLoadError("model '" + model_path + "' does not fit this tracker:" + problems.str());
   }
-  checkWeights(module, model_path, log);
+  info_.weights_sha256 = checkWeights(module, model_path, log);
 
   // TorchScript's first runs optimise the graph: warm up at load, not on the first frame. A model
   // whose forward takes other inputs fails here, at load, with the file's name.

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 #include "ogr3mot/tracking_graph.h"
 
 namespace ogr3mot {
@@ -11,6 +13,9 @@ class Classifier {
  public:
   virtual ~Classifier() = default;
   virtual void classify(const TrackingGraph& graph, GraphScores& scores) = 0;
+  // What a report names the classifier's parameters by: the SHA-256 of a learned model's
+  // weights (hex), "" for the parameter-free classifiers.
+  virtual std::string weightsDigest() const { return {}; }
 
   GraphScores classify(const TrackingGraph& graph) {
     GraphScores scores;

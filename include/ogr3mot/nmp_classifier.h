@@ -18,6 +18,7 @@ struct NmpModelInfo {
   int window_frames = 0;
   int iterations = 0;
   bool use_velocity = true;
+  std::string weights_sha256;  // of the loaded weights, computed at load
 };
 
 // The learned classifier: the TorchScript NMP network of Sec. 3.2 on CUDA or the CPU. On the CPU
@@ -41,6 +42,7 @@ class NmpClassifier : public Classifier {
   bool onCuda() const;
   // "cpu" or "cuda:0 (<GPU name>)", for logs and diagnostics.
   std::string deviceDescription() const;
+  std::string weightsDigest() const override { return info_.weights_sha256; }
 
  private:
   class Runtime;  // the TorchScript module and its staging buffers (libtorch)

@@ -91,6 +91,8 @@ class Tracker {
   // Another classifier from the next frame on (the nodelet's fallback after model errors); the
   // tracks, counters and id counter stay.
   void replaceClassifier(std::unique_ptr<Classifier> classifier);
+  // The running classifier's weights digest (Classifier::weightsDigest; "" for parameter-free).
+  std::string classifierWeightsDigest() const { return classifier_->weightsDigest(); }
 
   LiveTuning liveTuning() const;
   // Throws std::invalid_argument (naming the value) for a value outside its range.

@@ -3,17 +3,25 @@
 thresholds (the test launch loads kitti_nmp.yaml: node 0.3, edge 0.4, min score 0, max time
 since update of tracker_kitti.yaml), not from the .cfg defaults (0.5 / 0.5), and a new value
 is in force once the next frame is tracked (the tracker's diagnostics say which values run)."""
+import sys
 import time
 import unittest
+from pathlib import Path
 
+import rospkg
 import rospy
 import rostest
+import torch
 from diagnostic_msgs.msg import DiagnosticArray
 from dynamic_reconfigure.client import Client
 from geometry_msgs.msg import Vector3
 from ogr3mot.msg import Detection3D, Detection3DArray, Track3DArray
 
 SERVER = "/ogr3mot_tracker"
+PACKAGE = Path(rospkg.RosPack().get_path("ogr3mot"))
+MODEL = PACKAGE / "models" / "kitti.pt"  # kitti_nmp.yaml's model
+sys.path.insert(0, str(PACKAGE / "scripts"))
+from ogr3mot_tools.nmp import weights_digest  # noqa: E402
 
 
 class TrackerTuning(unittest.TestCase):
@@ -48,6 +56,8 @@ class TrackerTuning(unittest.TestCase):
         self.assertTrue(self.wait_for(lambda: "node threshold" in self.diagnostics), "no tracker diagnostics")
         self.assertAlmostEqual(float(self.diagnostics["node threshold"]), 0.3, places=5)
         self.assertAlmostEqual(float(self.diagnostics["edge threshold"]), 0.4, places=5)
+        # The diagnostics name the model by its weights: the digest Python computes of the file.
+        self.assertEqual(self.diagnostics["model weights (sha256)"], weights_digest(torch.jit.load(str(MODEL))))
 
         self.client.update_configuration({"node_threshold": 0.65, "max_time_since_update": 2.5})
         self.assertTrue(self.wait_for(lambda: self.detections.get_num_connections() > 0))
