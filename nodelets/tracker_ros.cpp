@@ -243,11 +243,7 @@ void TrackerRos::applyTuning(const LiveTuning& tuning) {
     ROS_ERROR("ogr3mot tracker: reconfigure refused: %s", error.what());
     return;
   }
-  config_.tracker.updater.node_threshold = tuning.node_threshold;
-  config_.tracker.updater.edge_threshold = tuning.edge_threshold;
-  config_.tracker.updater.max_time_since_update = tuning.max_time_since_update;
-  config_.tracker.validator.min_score = tuning.min_score;  // kept by a heuristic fallback
-  tuning_ = tuning;
+  tuning_ = tuning;  // a heuristic fallback keeps it: it replaces the classifier, not the tracker
   ROS_INFO(
       "ogr3mot tracker: node threshold %.3f, edge threshold %.3f, min score %.3f, max time "
       "since update %.2f s from the next frame on",
