@@ -8,15 +8,23 @@ Example: 20 scenes at 2 Hz, the first 14 for training:
 from __future__ import annotations
 
 import argparse
+import json
 import sys
+from dataclasses import asdict
 from pathlib import Path
 
+import numpy as np
 from tqdm import tqdm
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from ogr3mot_tools.nuscenes_schema import write_detection_results, write_nuscenes_dataset  # noqa: E402
 from ogr3mot_tools.sequence import write_sequence  # noqa: E402
-from ogr3mot_tools.synthetic import HELD_OUT_PROFILES, DetectorModel, SceneConfig, generate_scene  # noqa: E402
+from ogr3mot_tools.synthetic import (HELD_OUT_PROFILES, DetectorModel, SceneConfig, generate_scene,  # noqa: E402
+                                     randomised_detector)
+
+# Stream of the per-scene detector draw under --detector-profile randomised, apart from the
+# scene's own seed so the world of scene i is the same under every profile.
+RANDOMISATION_STREAM = 7
 
 
 def main() -> int:
@@ -29,21 +37,29 @@ def main() -> int:
     parser.add_argument("--rate", type=float, default=2.0, help="frame rate (Hz); nuScenes keyframes are 2 Hz")
     parser.add_argument("--objects", type=int, default=40, help="objects per scene")
     parser.add_argument("--version", default="v1.0-synthetic", help="nuScenes version folder name")
-    parser.add_argument("--detector-profile", default="default", choices=["default", *HELD_OUT_PROFILES],
-                        help="the detector model: default, or a held-out profile for evaluation only "
+    parser.add_argument("--detector-profile", default="default", choices=["default", "randomised", *HELD_OUT_PROFILES],
+                        help="the detector model: default; randomised (a detector drawn per scene from the "
+                             "training range, for training sets); or a held-out profile for evaluation only "
                              "(docs/synthetic.md; never train or choose on one)")
     args = parser.parse_args()
     if not 0 <= args.val <= args.scenes:
         parser.error("--val must be between 0 and --scenes")
 
-    detector = HELD_OUT_PROFILES.get(args.detector_profile, DetectorModel())
-    config = SceneConfig(duration_s=args.duration, rate_hz=args.rate, objects=args.objects, detector=detector)
     (args.out / "sequences").mkdir(parents=True, exist_ok=True)
-    scenes = []
+    scenes, detectors = [], {}
     for i in tqdm(range(args.scenes), desc="generating scenes"):
-        scene = generate_scene(f"synth-{args.seed + i:04d}", args.seed + i, config)
+        seed = args.seed + i
+        if args.detector_profile == "randomised":
+            detector = randomised_detector(np.random.default_rng((seed, RANDOMISATION_STREAM)))
+        else:
+            detector = HELD_OUT_PROFILES.get(args.detector_profile, DetectorModel())
+        config = SceneConfig(duration_s=args.duration, rate_hz=args.rate, objects=args.objects, detector=detector)
+        scene = generate_scene(f"synth-{seed:04d}", seed, config)
         write_sequence(scene, args.out / "sequences" / f"{scene.scene}.json")
         scenes.append(scene)
+        detectors[scene.scene] = asdict(detector)
+    if args.detector_profile == "randomised":  # what each scene's detector was, for the reader
+        (args.out / "detectors.json").write_text(json.dumps(detectors, indent=1))
     names = [s.scene for s in scenes]
     splits = {"synthetic_train": names[:args.scenes - args.val], "synthetic_val": names[args.scenes - args.val:]}
     write_nuscenes_dataset(args.out / "nuscenes", args.version, scenes, splits)

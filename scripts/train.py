@@ -93,7 +93,8 @@ def run_stage(args: argparse.Namespace, out: Path) -> None:
     torch.manual_seed(args.seed)
     model = NmpNetwork(iterations=args.iterations, use_velocity=sources["use_velocity"],
                        use_node_features=not args.no_node_features, use_edge_features=not args.no_edge_features,
-                       node_self_input=args.node_self_input)
+                       node_self_input=args.node_self_input,
+                       velocity_optional=sources.get("velocity_optional", False))
     checkpoints = args.checkpoints or out.with_name(out.stem + "-checkpoints")
     if args.two_stage:
         checkpoints = out.with_name(out.stem + "-checkpoints")

@@ -176,6 +176,9 @@ NmpClassifier::NmpClassifier(const std::string& model_path, ComputeDevice device
       static_cast<int>(attribute<std::int64_t>(module, model_path, "window_frames"));
   info_.iterations = static_cast<int>(attribute<std::int64_t>(module, model_path, "iterations"));
   info_.use_velocity = attribute<bool>(module, model_path, "use_velocity");
+  // Models exported before the attribute existed were trained on one kind of detector.
+  info_.velocity_optional = module.hasattr("velocity_optional") &&
+                            attribute<bool>(module, model_path, "velocity_optional");
   const auto classes = attribute<c10::List<std::string>>(module, model_path, "classes");
 
   std::ostringstream problems;
@@ -187,7 +190,10 @@ NmpClassifier::NmpClassifier(const std::string& model_path, ComputeDevice device
     problems << " trained with T = " << info_.window_frames << ", configured T = " << window_frames
              << ";";
   }
-  if (info_.use_velocity != use_velocity) {
+  // A model trained with and without velocities also runs where they are off (zero features).
+  const bool velocity_fits =
+      info_.use_velocity == use_velocity || (info_.velocity_optional && !use_velocity);
+  if (!velocity_fits) {
     problems << " trained " << (info_.use_velocity ? "with" : "without")
              << " velocity features, configured " << (use_velocity ? "with" : "without") << ";";
   }

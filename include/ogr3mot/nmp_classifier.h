@@ -18,6 +18,7 @@ struct NmpModelInfo {
   int window_frames = 0;
   int iterations = 0;
   bool use_velocity = true;
+  bool velocity_optional = false;  // trained with and without velocities: runs under either
   std::string weights_sha256;  // of the loaded weights, computed at load
 };
 
@@ -27,7 +28,8 @@ struct NmpModelInfo {
 // of the three score vectors back; the staging buffers only grow (the forward's activations come
 // from libtorch's allocators). Loading refuses a model whose feature schema, window length,
 // velocity setting or class list differ from this build and config, or whose weights no longer
-// match their export digest, with a message that says which. Needs no PCL: builds on a machine
+// match their export digest, with a message that says which (a model trained on detectors with
+// and without velocities also runs under a config without them). Needs no PCL: builds on a machine
 // with only libtorch (test/device); this header needs no libtorch either.
 class NmpClassifier : public Classifier {
  public:

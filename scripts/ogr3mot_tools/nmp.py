@@ -74,6 +74,9 @@ class NmpNetwork(nn.Module):
     window_frames: int
     iterations: int
     use_velocity: bool
+    # Trained on detectors with and without velocities (their velocity features zero): the C++
+    # loader then accepts it under a config without velocity too.
+    velocity_optional: bool
     use_track_nodes: bool
     use_node_features: bool  # ablation "w/o node features": node inputs zeroed
     use_edge_features: bool  # ablation "w/o edge features": edge inputs zeroed
@@ -86,12 +89,14 @@ class NmpNetwork(nn.Module):
 
     def __init__(self, iterations: int = 4, window_frames: int = 3, use_velocity: bool = True,
                  use_track_nodes: bool = True, use_node_features: bool = True,
-                 use_edge_features: bool = True, node_self_input: bool = False) -> None:
+                 use_edge_features: bool = True, node_self_input: bool = False,
+                 velocity_optional: bool = False) -> None:
         super().__init__()
         self.feature_schema_version = FEATURE_SCHEMA_VERSION
         self.window_frames = window_frames
         self.iterations = iterations
         self.use_velocity = use_velocity
+        self.velocity_optional = velocity_optional
         self.use_track_nodes = use_track_nodes
         self.use_node_features = use_node_features
         self.use_edge_features = use_edge_features

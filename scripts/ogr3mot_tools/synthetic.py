@@ -70,6 +70,34 @@ HELD_OUT_PROFILES = {
 }
 
 
+# Domain randomisation of the training set (docs/synthetic.md "Held-out detector profiles"):
+# every training scene draws each of these detector axes uniformly from its range, and reports
+# velocities with probability VELOCITY_SHARE. The default detector lies inside every range; each
+# held-out profile outside at least one (tested).
+TRAINING_RANGE = {
+    "score_near": (0.6, 0.95), "score_drop_per_m": (0.0, 0.008), "score_spread": (0.05, 0.15),
+    "score_max": (0.8, 1.0), "fp_score_high": (0.3, 0.5),
+    "position_noise_near": (0.04, 0.15), "position_noise_per_m": (0.0, 0.006),
+    "yaw_noise": (0.0, 0.1), "size_noise": (0.0, 0.08),
+    "false_positives_per_frame": (0.0, 8.0), "persistent_false_positives": (0, 4), "duplicate_rate": (0.0, 0.1),
+    "recall_near": (0.85, 0.98), "recall_drop_per_m": (0.003, 0.009),
+}
+VELOCITY_SHARE = 2.0 / 3.0
+
+
+def randomised_detector(rng: np.random.Generator) -> DetectorModel:
+    """One training scene's detector, drawn from TRAINING_RANGE."""
+    axes = {}
+    for axis, (low, high) in TRAINING_RANGE.items():
+        axes[axis] = int(rng.integers(low, high + 1)) if isinstance(low, int) else float(rng.uniform(low, high))
+    return DetectorModel(**axes, has_velocity=bool(rng.random() < VELOCITY_SHARE))
+
+
+def outside_training_range(detector: DetectorModel) -> list[str]:
+    """The axes on which a detector lies outside the training range (with velocities always allowed)."""
+    return [axis for axis, (low, high) in TRAINING_RANGE.items() if not low <= getattr(detector, axis) <= high]
+
+
 @dataclass
 class SceneConfig:
     duration_s: float = 20.0

@@ -222,7 +222,8 @@ CHECKPOINT = "checkpoint.pt"
 
 def model_arguments(model: NmpNetwork) -> dict:
     return {"iterations": model.iterations, "window_frames": model.window_frames,
-            "use_velocity": model.use_velocity, "use_track_nodes": model.use_track_nodes,
+            "use_velocity": model.use_velocity, "velocity_optional": model.velocity_optional,
+            "use_track_nodes": model.use_track_nodes,
             "use_node_features": model.use_node_features, "use_edge_features": model.use_edge_features,
             "node_self_input": model.node_self_input}
 
@@ -319,8 +320,9 @@ def frame_rate_hz(files: Sequence[Path]) -> float:
 
 def graph_sources(files: Sequence[Path], args: argparse.Namespace) -> dict:
     """Where a model's graphs came from, for its metadata."""
+    with_velocity = [bool(json.loads(f.read_text())["detector"]["has_velocity"]) for f in files]
     sources = {"sequences": [f.stem for f in files], "config": str(args.config), "frame_rate_hz": frame_rate_hz(files),
-               "use_velocity": bool(json.loads(files[0].read_text())["detector"]["has_velocity"]),
+               "use_velocity": any(with_velocity), "velocity_optional": any(with_velocity) and not all(with_velocity),
                "augmentation": not args.no_augmentation, "commit": source_commit(), "stage": 1,
                "driver": args.driver}
     if args.driver_model:

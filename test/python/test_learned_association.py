@@ -102,6 +102,40 @@ def test_training_lowers_the_loss_and_the_export_runs_identically_in_cpp(scenes,
         py.NmpClassifier(str(path), "cpu", 3, False)
 
 
+def test_a_model_trained_with_and_without_velocities_runs_on_a_detector_without_them(scenes, tmp_path) -> None:
+    import argparse
+
+    from ogr3mot_tools.synthetic import DetectorModel
+    from ogr3mot_tools.training import graph_sources
+
+    py = bindings()
+    blind = tmp_path / "blind.json"
+    write_sequence(generate_scene("blind", 600, SceneConfig(duration_s=8.0, objects=15,
+                                                            detector=DetectorModel(has_velocity=False))), blind)
+    args = argparse.Namespace(config=CONFIG, no_augmentation=False, driver="heuristic", driver_model=None)
+    mixed = graph_sources([scenes[0], blind], args)
+    assert mixed["use_velocity"] and mixed["velocity_optional"]
+    assert not graph_sources(scenes, args)["velocity_optional"]
+
+    graphs = [g for path in (scenes[0], blind) for g in py.generate_graphs(str(path), str(CONFIG))]
+    config = TrainingConfig(iterations=1, epochs=1, batch_size=8, seed=3)
+    model = train(NmpNetwork(iterations=1, velocity_optional=mixed["velocity_optional"]), lambda epoch: graphs, config)
+    path = tmp_path / "mixed.pt"
+    export(model, path, config, mixed)
+    for configured_velocity in (True, False):  # a detection without velocity has zero features either way
+        py.NmpClassifier(str(path), "cpu", 3, configured_velocity)
+    results = tmp_path / "results.json"
+    run = subprocess.run([str(ogr3mot_binary()), "--config", str(CONFIG), "--classifier", "nmp", "--model",
+                          str(path), "--quiet", "--output", str(results), str(blind)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    assert len(json.loads(results.read_text())["results"]) == 16
+
+    # Optional velocity is one way only: a model trained without velocities never gets them.
+    export(NmpNetwork(iterations=1, use_velocity=False), tmp_path / "blind.pt", config, {})
+    with pytest.raises(py.ModelLoadError, match="trained without velocity features, configured with"):
+        py.NmpClassifier(str(tmp_path / "blind.pt"), "cpu", 3, True)
+
+
 def test_shards_keep_the_graphs_and_an_interrupted_training_resumes_identically(scenes, tmp_path) -> None:
     py = bindings()
     graphs = [g for path in scenes for g in py.generate_graphs(str(path), str(CONFIG))]

@@ -123,3 +123,18 @@ def test_held_out_detector_profiles_differ_from_the_default_where_documented() -
     assert not blind.detector_has_velocity
     assert all(d.velocity is None for f in blind.frames for d in f.detections)
     assert sum(len(f.detections) for f in blind.frames) < len(default)
+
+
+def test_domain_randomisation_stays_in_the_training_range_and_the_held_out_profiles_outside() -> None:
+    from ogr3mot_tools.synthetic import HELD_OUT_PROFILES, TRAINING_RANGE, outside_training_range, randomised_detector
+
+    assert outside_training_range(DetectorModel()) == []
+    for name, profile in HELD_OUT_PROFILES.items():
+        assert outside_training_range(profile), name
+    rng = np.random.default_rng(5)
+    drawn = [randomised_detector(rng) for _ in range(300)]
+    assert all(outside_training_range(d) == [] for d in drawn)
+    for axis, (low, high) in TRAINING_RANGE.items():  # the draws cover each range
+        values = [getattr(d, axis) for d in drawn]
+        assert min(values) < low + 0.2 * (high - low) and max(values) > high - 0.2 * (high - low), axis
+    assert 0.5 < np.mean([d.has_velocity for d in drawn]) < 0.8
