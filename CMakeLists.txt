@@ -83,6 +83,8 @@ if(OGR3MOT_WITH_TORCH)
 endif()
 
 if(OGR3MOT_WITH_ROS)
+  # The Python tools package (setup.py): on the devel and install spaces' PYTHONPATH.
+  catkin_python_setup()
   add_message_files(FILES
     Detection3D.msg
     Detection3DArray.msg
@@ -259,12 +261,11 @@ if(OGR3MOT_WITH_ROS)
   list(APPEND ogr3mot_installed ogr3mot_nodelets ogr3mot_tracker_node)
   install(FILES nodelet_plugins.xml DESTINATION ${OGR3MOT_SHARE_DESTINATION})
   install(DIRECTORY launch rviz DESTINATION ${OGR3MOT_SHARE_DESTINATION})
-  # The user-facing scripts and the bag regression check, beside the tools package they import
-  # (rosrun ogr3mot make_bag.py ..., rostest ogr3mot bag_regression.test bag:=... from install/).
+  # The user-facing scripts and the bag regression check (rosrun ogr3mot make_bag.py ...,
+  # rostest ogr3mot bag_regression.test bag:=... from install/); they import ogr3mot_tools from
+  # the install space's Python path (catkin_python_setup above).
   catkin_install_python(PROGRAMS scripts/make_bag.py scripts/play_sequence.py scripts/track_bag.py
     test/ros/bag_regression.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-  install(DIRECTORY scripts/ogr3mot_tools DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
-    PATTERN "__pycache__" EXCLUDE)
   install(FILES test/ros/bag_regression.test DESTINATION ${OGR3MOT_SHARE_DESTINATION}/test/ros)
 endif()
 

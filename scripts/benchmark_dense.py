@@ -19,9 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.synthetic import CLASS_PROFILES  # noqa: E402
-from ogr3mot_tools.workspace import workspace_binary  # noqa: E402
+from ogr3mot_tools.synthetic import CLASS_PROFILES
+from ogr3mot_tools.workspace import workspace_binary
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -12,9 +12,8 @@ from pathlib import Path
 
 import torch
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.graph_shards import load_shard  # noqa: E402
-from ogr3mot_tools.nmp import graph_tensors  # noqa: E402
+from ogr3mot_tools.graph_shards import load_shard
+from ogr3mot_tools.nmp import graph_tensors
 
 
 def main() -> int:

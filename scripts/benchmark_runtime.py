@@ -19,10 +19,9 @@ import sys
 import tempfile
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.sequence import read_sequence, write_sequence  # noqa: E402
-from ogr3mot_tools.synthetic import DetectorModel, SceneConfig, generate_scene  # noqa: E402
-from ogr3mot_tools.workspace import workspace_binary  # noqa: E402
+from ogr3mot_tools.sequence import read_sequence, write_sequence
+from ogr3mot_tools.synthetic import DetectorModel, SceneConfig, generate_scene
+from ogr3mot_tools.workspace import workspace_binary
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -19,12 +19,11 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.baselines import BASELINES  # noqa: E402
-from ogr3mot_tools.evaluation import COUNT_METRICS, evaluate_tracking, write_report  # noqa: E402
-from ogr3mot_tools.results import result_box, write_results  # noqa: E402
-from ogr3mot_tools.sequence import read_sequence  # noqa: E402
-from ogr3mot_tools.workspace import workspace_binary  # noqa: E402
+from ogr3mot_tools.baselines import BASELINES
+from ogr3mot_tools.evaluation import COUNT_METRICS, evaluate_tracking, write_report
+from ogr3mot_tools.results import result_box, write_results
+from ogr3mot_tools.sequence import read_sequence
+from ogr3mot_tools.workspace import workspace_binary
 
 OGR3MOT_CLASSIFIERS = ("heuristic", "oracle", "nmp")
 COLUMNS = ("amota", "amotp", "mota", "ids", "frag", "hota", "idf1")

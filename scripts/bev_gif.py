@@ -11,8 +11,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.workspace import workspace_binary  # noqa: E402
+from ogr3mot_tools.workspace import workspace_binary
 
 
 def main() -> int:

@@ -14,10 +14,9 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.kitti import SPLITS, convert_sequence  # noqa: E402
-from ogr3mot_tools.nuscenes_schema import write_nuscenes_dataset  # noqa: E402
-from ogr3mot_tools.sequence import write_sequence  # noqa: E402
+from ogr3mot_tools.kitti import SPLITS, convert_sequence
+from ogr3mot_tools.nuscenes_schema import write_nuscenes_dataset
+from ogr3mot_tools.sequence import write_sequence
 
 
 def parse_split(text: str) -> tuple[str, list[str]]:

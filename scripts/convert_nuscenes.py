@@ -16,9 +16,8 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.nuscenes_convert import convert_scene, load_detections, split_scenes  # noqa: E402
-from ogr3mot_tools.sequence import write_sequence  # noqa: E402
+from ogr3mot_tools.nuscenes_convert import convert_scene, load_detections, split_scenes
+from ogr3mot_tools.sequence import write_sequence
 
 
 def main() -> int:

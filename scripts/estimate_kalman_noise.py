@@ -22,8 +22,7 @@ import numpy as np
 import yaml
 from tqdm import tqdm
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.sequence import TRACKING_CLASSES, Box, read_sequence  # noqa: E402
+from ogr3mot_tools.sequence import TRACKING_CLASSES, Box, read_sequence
 
 DEFAULTS = Path(__file__).resolve().parents[1] / "config" / "kalman_noise_default.yaml"
 MIN_SAMPLES = 20  # fewer samples than this keep the default of the class

@@ -13,8 +13,7 @@ import argparse
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.evaluation import evaluate_tracking, markdown_table, write_report  # noqa: E402
+from ogr3mot_tools.evaluation import evaluate_tracking, markdown_table, write_report
 
 
 def main() -> int:

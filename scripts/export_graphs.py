@@ -13,9 +13,8 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.graph_shards import save_shard  # noqa: E402
-from ogr3mot_tools.training import add_graph_arguments, epoch_graphs, graph_sources, training_files  # noqa: E402
+from ogr3mot_tools.graph_shards import save_shard
+from ogr3mot_tools.training import add_graph_arguments, epoch_graphs, graph_recipe, graph_sources, training_files
 
 
 def main() -> int:
@@ -24,11 +23,12 @@ def main() -> int:
     parser.add_argument("--epochs", type=int, default=4, help="one shard per epoch (fresh augmentation each)")
     parser.add_argument("--out", type=Path, required=True, help="folder for epoch-<e>.npz")
     args = parser.parse_args()
-    files = training_files(args)
+    files = training_files(args.sequences, args.split, args.splits_file)
+    recipe = graph_recipe(args)
     args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / "meta.json").write_text(json.dumps({**graph_sources(files, args), "shards": args.epochs}, indent=2))
+    (args.out / "meta.json").write_text(json.dumps({**graph_sources(files, recipe), "shards": args.epochs}, indent=2))
     for epoch in tqdm(range(args.epochs), desc="exporting shards"):
-        graphs = epoch_graphs(files, args, epoch)
+        graphs = epoch_graphs(files, recipe, epoch)
         save_shard(graphs, args.out / f"epoch-{epoch}.npz")
     print(f"{args.epochs} shards of {len(files)} sequences -> {args.out}")
     return 0

@@ -8,8 +8,7 @@ import argparse
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.training import export, model_from_checkpoint  # noqa: E402
+from ogr3mot_tools.training import export, model_from_checkpoint
 
 
 def main() -> int:
@@ -17,8 +16,8 @@ def main() -> int:
     parser.add_argument("--checkpoint", type=Path, required=True, help="checkpoint written by train.py")
     parser.add_argument("--out", type=Path, required=True, help="TorchScript file to write (+ .json sidecar)")
     args = parser.parse_args()
-    model, config, sources = model_from_checkpoint(args.checkpoint)
-    export(model, args.out, config, sources)
+    model, config, log, sources = model_from_checkpoint(args.checkpoint)
+    export(model, args.out, config, sources, log)
     print(f"wrote {args.out} (L = {model.iterations}, trained on {sources.get('config', '?')})")
     return 0
 

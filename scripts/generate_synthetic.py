@@ -16,10 +16,9 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.nuscenes_schema import write_detection_results, write_nuscenes_dataset  # noqa: E402
-from ogr3mot_tools.sequence import write_sequence  # noqa: E402
-from ogr3mot_tools.synthetic import (HELD_OUT_PROFILES, DetectorModel, SceneConfig, generate_scene,  # noqa: E402
+from ogr3mot_tools.nuscenes_schema import write_detection_results, write_nuscenes_dataset
+from ogr3mot_tools.sequence import write_sequence
+from ogr3mot_tools.synthetic import (HELD_OUT_PROFILES, DetectorModel, SceneConfig, generate_scene,
                                      randomised_detector)
 
 # Stream of the per-scene detector draw under --detector-profile randomised, apart from the

@@ -10,6 +10,8 @@
 set -euo pipefail
 
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# The GPU device has no venv: the tools package (ogr3mot_tools) from the tree.
+export PYTHONPATH="${repo_root}/scripts${PYTHONPATH:+:${PYTHONPATH}}"
 shards="${1:?usage: gpu_check.sh SHARD_DIR OUT_DIR [OPENSSL_PREFIX]}"
 out="${2:?usage: gpu_check.sh SHARD_DIR OUT_DIR [OPENSSL_PREFIX]}"
 build=/tmp/ogr3mot_gpu_check

@@ -12,9 +12,8 @@ import argparse
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.ros_messages import FIXED_FRAME, SENSOR_FRAME, FrameConverter  # noqa: E402
-from ogr3mot_tools.sequence import read_sequence  # noqa: E402
+from ogr3mot_tools.ros_messages import FIXED_FRAME, SENSOR_FRAME, FrameConverter
+from ogr3mot_tools.sequence import read_sequence
 
 GAP_S = 1.0
 

@@ -17,9 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.shortcut import TABLE_HEADER, shortcut_statistics  # noqa: E402
-from ogr3mot_tools.training import add_graph_arguments, epoch_graphs, training_files  # noqa: E402
+from ogr3mot_tools.shortcut import TABLE_HEADER, shortcut_statistics
+from ogr3mot_tools.training import add_graph_arguments, epoch_graphs, graph_recipe, training_files
 
 
 def main() -> int:
@@ -32,7 +31,7 @@ def main() -> int:
     import ogr3mot_py
     import torch
 
-    files = training_files(args)
+    files = training_files(args.sequences, args.split, args.splits_file)
     scripted = torch.jit.load(str(args.model))
     classifier = ogr3mot_py.NmpClassifier(str(args.model), "cpu", int(scripted.window_frames),
                                           bool(scripted.use_velocity))
@@ -45,7 +44,7 @@ def main() -> int:
                 for g in ogr3mot_py.generate_graphs(str(path), str(args.config), ogr3mot_py.Augmentation(), **driver)]
 
     training_name = f"stage two, driven by {args.driver_model}" if args.driver_model else f"driver {args.driver}"
-    rows = {f"training ({training_name}, augmented, epoch 0)": epoch_graphs(files, args, 0),
+    rows = {f"training ({training_name}, augmented, epoch 0)": epoch_graphs(files, graph_recipe(args), 0),
             "inference (driven by the model)": inference_graphs(model=str(args.model)),
             "inference (driven by the heuristic)": inference_graphs(driver="heuristic")}
     statistics = {name: shortcut_statistics(graphs, scorer, args.node_threshold) for name, graphs in rows.items()}

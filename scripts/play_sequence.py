@@ -10,9 +10,8 @@ import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.ros_messages import FrameConverter  # noqa: E402
-from ogr3mot_tools.sequence import read_sequence  # noqa: E402
+from ogr3mot_tools.ros_messages import FrameConverter
+from ogr3mot_tools.sequence import read_sequence
 
 
 def main() -> int:

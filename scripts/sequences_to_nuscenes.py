@@ -11,9 +11,8 @@ import argparse
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.nuscenes_schema import write_nuscenes_dataset  # noqa: E402
-from ogr3mot_tools.sequence import read_sequence  # noqa: E402
+from ogr3mot_tools.nuscenes_schema import write_nuscenes_dataset
+from ogr3mot_tools.sequence import read_sequence
 
 
 def main() -> int:

@@ -2,7 +2,7 @@
 # Idempotent set-up of everything ogr3mot needs on Debian 12 (bookworm):
 #   1. Debian's own ROS 1 (Noetic-era), PCL, Eigen, OpenCV, GoogleTest, libtorch (CPU) via apt;
 #   2. a Python venv (.venv, --system-site-packages so it sees rospy, rosbag and Debian's torch)
-#      with the pinned training/evaluation tools.
+#      with the pinned training/evaluation tools and the project's own package, ogr3mot_tools.
 # Usage: scripts/setup.sh [--no-apt] [--no-venv] [--with-rviz]
 #   --with-rviz also installs RViz (for launch/demo.launch rviz:=true and scripts/rviz_screenshot.sh)
 # Environment: OGR3MOT_VENV (default: <repo>/.venv).
@@ -106,8 +106,13 @@ install_venv() {
     "${venv_dir}/bin/python" -m pip install -q --disable-pip-version-check --no-deps "trackeval==1.3.0"
     printf '%s' "$wanted" >"$stamp"
   fi
+  # The tools package (setup.py), editable: the venv imports scripts/ogr3mot_tools as it is. Strict
+  # mode maps only the package (not every script in scripts/) and is redone on each run, so a new
+  # module is picked up by running this script again.
+  "${venv_dir}/bin/python" -m pip install -q --disable-pip-version-check --no-build-isolation --no-deps \
+    --config-settings editable_mode=strict -e "${repo_root}"
   "${venv_dir}/bin/python" - <<'PY'
-import numpy, torch
+import numpy, ogr3mot_tools, torch
 print(f"[setup] venv: numpy {numpy.__version__}, torch {torch.__version__}")
 PY
 }

@@ -12,9 +12,8 @@ import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.bag_replay import LockstepPlayer, clear_mot, read_bag_frames, summary  # noqa: E402
-from ogr3mot_tools.png import write_image_message  # noqa: E402
+from ogr3mot_tools.bag_replay import LockstepPlayer, clear_mot, read_bag_frames, summary
+from ogr3mot_tools.png import write_image_message
 
 
 def main() -> int:

@@ -17,10 +17,9 @@ import json
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ogr3mot_tools.graph_shards import load_shard  # noqa: E402
-from ogr3mot_tools.nmp import NmpNetwork  # noqa: E402
-from ogr3mot_tools.training import (TrainingConfig, add_graph_arguments, epoch_graphs, export,  # noqa: E402
+from ogr3mot_tools.graph_shards import load_shard
+from ogr3mot_tools.nmp import NmpNetwork
+from ogr3mot_tools.training import (TrainingConfig, add_graph_arguments, epoch_graphs, export, graph_recipe,
                                     graph_sources, save_checkpoint, train, training_files)
 
 
@@ -79,11 +78,12 @@ def run_stage(args: argparse.Namespace, out: Path) -> None:
         def graphs_of_epoch(epoch: int) -> list:
             return load_shard(shard_files[epoch % len(shard_files)])
     else:
-        files = training_files(args)
-        sources = graph_sources(files, args)
+        files = training_files(args.sequences, args.split, args.splits_file)
+        recipe = graph_recipe(args)
+        sources = graph_sources(files, recipe)
 
         def graphs_of_epoch(epoch: int) -> list:
-            return epoch_graphs(files, args, epoch)
+            return epoch_graphs(files, recipe, epoch)
 
     config = TrainingConfig(iterations=args.iterations, epochs=args.epochs, batch_size=args.batch_size,
                             learning_rate=args.learning_rate, weight_decay=args.weight_decay,
@@ -98,10 +98,10 @@ def run_stage(args: argparse.Namespace, out: Path) -> None:
     checkpoints = args.checkpoints or out.with_name(out.stem + "-checkpoints")
     if args.two_stage:
         checkpoints = out.with_name(out.stem + "-checkpoints")
-    model = train(model, graphs_of_epoch, config, args.device, checkpoints, sources)
-    save_checkpoint(checkpoints / "final.pt", model, None, config, sources)
+    model, log = train(model, graphs_of_epoch, config, args.device, checkpoints, sources)
+    save_checkpoint(checkpoints / "final.pt", model, None, config, log, sources)
     if not args.no_export:
-        export(model, out, config, sources)
+        export(model, out, config, sources, log)
         print(f"wrote {out} (stage {sources.get('stage', 1)})")
     print(f"final checkpoint {checkpoints / 'final.pt'}, log {checkpoints / 'training_log.csv'}")
 

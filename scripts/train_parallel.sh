@@ -11,6 +11,8 @@ out="$2"
 parallel="${3:-8}"
 seconds="${4:-0}"
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# The GPU device has no venv: the tools package (ogr3mot_tools) from the tree.
+export PYTHONPATH="${repo_root}/scripts${PYTHONPATH:+:${PYTHONPATH}}"
 mkdir -p "$out"
 limit=()
 [ "$seconds" -gt 0 ] && limit=(timeout "$seconds")

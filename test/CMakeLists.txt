@@ -15,7 +15,9 @@ if(OGR3MOT_WITH_TORCH)
   set(THROWING_MODEL ${CMAKE_CURRENT_BINARY_DIR}/throwing_nmp.pt)
   add_custom_command(
     OUTPUT ${THROWING_MODEL}
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_throwing_model.py
+    # The network class comes from the source tree's tools package (no venv at build time).
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/scripts
+            /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_throwing_model.py
             --model ${THROWING_MODEL}
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_throwing_model.py
             ${PROJECT_SOURCE_DIR}/scripts/ogr3mot_tools/nmp.py

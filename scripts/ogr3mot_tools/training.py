@@ -40,12 +40,34 @@ class TrainingConfig:
     # first epoch, scaled to mean 1 per detection; an edge takes its detection's class.
     # 0 = every element alike (the paper). Cars outnumber pedestrians and cyclists many times.
     class_balance_power: float = 0.0
-    class_weights: List[float] = field(default_factory=list)  # per CLASSES entry, set by train
     seed: int = 0
+
+
+@dataclass
+class TrainingLog:
+    """What a run found and measured (the settings stay in TrainingConfig)."""
+    class_weights: List[float] = field(default_factory=list)  # per CLASSES entry; empty = all alike
     history: List[float] = field(default_factory=list)  # mean loss per epoch
     # Per epoch, per head (detection, detection_edge, track_edge): accuracy, precision and recall
     # at the 0.5 threshold, measured on that epoch's graphs after the epoch.
     head_metrics: List[Dict[str, Dict[str, float]]] = field(default_factory=list)
+
+
+# The paper's augmentations at its defaults (Sec. 3.3), plus ours (drop_all_tracks, off).
+DEFAULT_AUGMENTATION = {"drop_detection": 0.1, "position_noise": 0.1, "end_object": 0.1, "drop_track": 0.1,
+                        "drop_all_tracks": 0.0}
+
+
+@dataclass
+class GraphRecipe:
+    """How the training graphs of a sequence are made: the pipeline config, the stage-one
+    driver(s) or the stage-two model, the augmentation (None: graphs as they are) and the seed."""
+    config: Path
+    augmentation: Optional[Dict[str, float]] = field(default_factory=lambda: dict(DEFAULT_AUGMENTATION))
+    driver: str = "heuristic"
+    driver_model: Optional[Path] = None
+    seed: int = 0
+
 
 
 # The node set each index input points into: its values shift when graphs are merged.
@@ -95,24 +117,24 @@ def class_weights(graphs: Sequence[Graph], power: float) -> List[float]:
     return weights.tolist()
 
 
-def element_weights(inputs: List[torch.Tensor], config: TrainingConfig) -> List[Optional[torch.Tensor]]:
+def element_weights(inputs: List[torch.Tensor], weights: Sequence[float]) -> List[Optional[torch.Tensor]]:
     """Loss weight of each detection, detection edge (its source's class) and track edge (its
-    detection's class); None when the classes are not balanced."""
-    if not config.class_weights:
+    detection's class) from per-class weights; None when there are none (all alike)."""
+    if not weights:
         return [None, None, None]
-    table = torch.tensor(config.class_weights, dtype=torch.float32, device=inputs[0].device)
+    table = torch.tensor(list(weights), dtype=torch.float32, device=inputs[0].device)
     per_detection = table[detection_classes(inputs[MODEL_INPUTS.index("detection_features")])]
     return [per_detection, per_detection[inputs[MODEL_INPUTS.index("detection_edge_source")]],
             per_detection[inputs[MODEL_INPUTS.index("track_edge_detection")]]]
 
 
 def batch_loss(model: NmpNetwork, inputs: List[torch.Tensor], labels: List[torch.Tensor],
-               config: TrainingConfig) -> torch.Tensor:
+               config: TrainingConfig, class_weights: Sequence[float] = ()) -> torch.Tensor:
     """Loss of every classification at every iteration (Sec. 3.2), each task normalised by its
-    element count."""
+    element count; class_weights (per CLASSES entry) weight each element by its class."""
     total = torch.zeros((), device=inputs[0].device)
     per_iteration = model.logits_per_iteration(*inputs)
-    weights = element_weights(inputs, config)
+    weights = element_weights(inputs, class_weights)
     for logits in per_iteration:
         for output, target, weight in zip(logits, labels, weights):
             if target.numel() == 0:
@@ -164,26 +186,29 @@ def head_metrics(model: NmpNetwork, graphs: Sequence[Graph], batch_size: int,
 
 
 def train(model: NmpNetwork, graphs_of_epoch: Callable[[int], List[Graph]], config: TrainingConfig,
-          device: str = "cpu", checkpoints: Optional[Path] = None, provenance: Optional[dict] = None) -> NmpNetwork:
+          device: str = "cpu", checkpoints: Optional[Path] = None,
+          provenance: Optional[dict] = None) -> Tuple[NmpNetwork, TrainingLog]:
     """graphs_of_epoch(e) gives the (freshly augmented) graphs of epoch e. With a checkpoints
     folder, every epoch ends with a checkpoint (carrying the provenance, for export) and a
     training_log.csv row there, and a run that finds a checkpoint resumes after its epoch with
-    the same result as an unbroken run."""
+    the same result as an unbroken run. Returns the trained model and the run's log."""
     torch.manual_seed(config.seed)
     random.seed(config.seed)
     torch.set_flush_denormal(True)  # denormals slow CPU training about tenfold (see export)
     model.to(device).train()
     optimiser = make_optimiser(model, config)
+    log = TrainingLog()
     start_epoch, first = 0, None
     if checkpoints is not None and (checkpoints / CHECKPOINT).exists():
-        start_epoch = resume(checkpoints / CHECKPOINT, model, optimiser, config)  # normalisers included
+        log = resume(checkpoints / CHECKPOINT, model, optimiser)  # normalisers included
+        start_epoch = len(log.history)
         print(f"resumed from {checkpoints / CHECKPOINT} after epoch {start_epoch}")
     else:
         first = graphs_of_epoch(0)
         fit_normalisers(model, first)
         if config.class_balance_power:
-            config.class_weights = class_weights(first, config.class_balance_power)
-            print("class weights: " + ", ".join(f"{c} {w:.2f}" for c, w in zip(CLASSES, config.class_weights)))
+            log.class_weights = class_weights(first, config.class_balance_power)
+            print("class weights: " + ", ".join(f"{c} {w:.2f}" for c, w in zip(CLASSES, log.class_weights)))
     for epoch in range(start_epoch, config.epochs):
         graphs = first if epoch == 0 and first is not None else graphs_of_epoch(epoch)
         graphs = [g for g in graphs if len(g["detection_features"]) > 0]
@@ -196,20 +221,20 @@ def train(model: NmpNetwork, graphs_of_epoch: Callable[[int], List[Graph]], conf
             inputs, labels = collate(graphs[start:start + config.batch_size])
             inputs = [x.to(device) for x in inputs]
             labels = [y.to(device) for y in labels]
-            loss = batch_loss(model, inputs, labels, config)
+            loss = batch_loss(model, inputs, labels, config, log.class_weights)
             optimiser.zero_grad()
             loss.backward()
             optimiser.step()
             losses.append(float(loss))
-        config.history.append(float(np.mean(losses)) if losses else float("nan"))
-        config.head_metrics.append(head_metrics(model, graphs, config.batch_size, device))
+        log.history.append(float(np.mean(losses)) if losses else float("nan"))
+        log.head_metrics.append(head_metrics(model, graphs, config.batch_size, device))
         summary = ", ".join(f"{head} acc {m['accuracy']:.3f} P {m['precision']:.3f} R {m['recall']:.3f}"
-                            for head, m in config.head_metrics[-1].items())
-        print(f"epoch {epoch + 1}: mean loss {config.history[-1]:.4f} over {len(losses)} batches; {summary}")
+                            for head, m in log.head_metrics[-1].items())
+        print(f"epoch {epoch + 1}: mean loss {log.history[-1]:.4f} over {len(losses)} batches; {summary}")
         if checkpoints is not None:
-            save_checkpoint(checkpoints / CHECKPOINT, model, optimiser, config, provenance)
-            write_log(checkpoints / "training_log.csv", config)
-    return model.cpu().eval()
+            save_checkpoint(checkpoints / CHECKPOINT, model, optimiser, config, log, provenance)
+            write_log(checkpoints / "training_log.csv", log)
+    return model.cpu().eval(), log
 
 
 def make_optimiser(model: NmpNetwork, config: TrainingConfig) -> torch.optim.Optimizer:
@@ -228,15 +253,15 @@ def model_arguments(model: NmpNetwork) -> dict:
             "node_self_input": model.node_self_input}
 
 
-def save_checkpoint(path: Path, model: NmpNetwork, optimiser: torch.optim.Optimizer, config: TrainingConfig,
-                    extra: Optional[dict] = None) -> None:
+def save_checkpoint(path: Path, model: NmpNetwork, optimiser: Optional[torch.optim.Optimizer],
+                    config: TrainingConfig, log: TrainingLog, extra: Optional[dict] = None) -> None:
     """Everything an interrupted run needs to go on, and everything export needs (the model's
     constructor arguments and weights), so a model trained elsewhere is exported here."""
     path.parent.mkdir(parents=True, exist_ok=True)
     state = {"model": model.state_dict(), "model_arguments": model_arguments(model),
              "optimiser": optimiser.state_dict() if optimiser is not None else None,
-             "config": asdict(config), "python_random": random.getstate(), "torch_random": torch.get_rng_state(),
-             "extra": extra or {}}
+             "config": asdict(config), "log": asdict(log), "python_random": random.getstate(),
+             "torch_random": torch.get_rng_state(), "extra": extra or {}}
     partial = path.with_suffix(".partial")
     torch.save(state, partial)
     partial.replace(path)  # a run killed while writing leaves the last good checkpoint
@@ -246,43 +271,52 @@ def load_checkpoint(path: Path) -> dict:
     return torch.load(path, map_location="cpu", weights_only=False)
 
 
-def resume(path: Path, model: NmpNetwork, optimiser: torch.optim.Optimizer, config: TrainingConfig) -> int:
-    """Restores a checkpoint of the same run; returns the number of epochs it had done."""
+def config_and_log(state: dict) -> Tuple[TrainingConfig, TrainingLog]:
+    """A checkpoint's settings and log; checkpoints written before the two were kept apart carry
+    the log's fields inside the config."""
+    settings = dict(state["config"])
+    moved = {name: settings.pop(name) for name in ("class_weights", "history", "head_metrics") if name in settings}
+    return TrainingConfig(**settings), TrainingLog(**state.get("log", moved))
+
+
+def resume(path: Path, model: NmpNetwork, optimiser: torch.optim.Optimizer) -> TrainingLog:
+    """Restores a checkpoint of the same run; returns its log (one entry per epoch done)."""
     state = load_checkpoint(path)
     if state["model_arguments"] != model_arguments(model):
         raise SystemExit(f"{path} is of another model ({state['model_arguments']}); use another folder")
     model.load_state_dict(state["model"])
     optimiser.load_state_dict(state["optimiser"])
-    config.history[:] = state["config"]["history"]
-    config.head_metrics[:] = state["config"]["head_metrics"]
-    config.class_weights[:] = state["config"].get("class_weights", [])
     random.setstate(state["python_random"])
     torch.set_rng_state(state["torch_random"])
-    return len(config.history)
+    return config_and_log(state)[1]
 
 
-def model_from_checkpoint(path: Path) -> Tuple[NmpNetwork, TrainingConfig, dict]:
+def model_from_checkpoint(path: Path) -> Tuple[NmpNetwork, TrainingConfig, TrainingLog, dict]:
     state = load_checkpoint(path)
-    model = NmpNetwork(**state["model_arguments"])
+    arguments = {"velocity_optional": False, **state["model_arguments"]}
+    model = NmpNetwork(**arguments)
     model.load_state_dict(state["model"])
-    return model.eval(), TrainingConfig(**state["config"]), state["extra"]
+    config, log = config_and_log(state)
+    return model.eval(), config, log, state["extra"]
 
 
-def write_log(path: Path, config: TrainingConfig) -> None:
+def write_log(path: Path, log: TrainingLog) -> None:
     """One row per epoch: mean loss and each head's accuracy, precision and recall."""
     columns = ["epoch", "loss"] + [f"{head}_{m}" for head in HEADS for m in ("accuracy", "precision", "recall")]
     with path.open("w", newline="") as f:
         writer = csv.writer(f)
         writer.writerow(columns)
-        for epoch, (loss, metrics) in enumerate(zip(config.history, config.head_metrics), 1):
+        for epoch, (loss, metrics) in enumerate(zip(log.history, log.head_metrics), 1):
             writer.writerow([epoch, f"{loss:.6f}"] + [f"{metrics[h][m]:.6f}" for h in HEADS
                                                       for m in ("accuracy", "precision", "recall")])
 
 
-def export(model: NmpNetwork, path: Path, config: TrainingConfig, extra: dict) -> None:
-    """TorchScript file plus a JSON sidecar describing how it was trained; the same description
-    travels inside the model as its training_info attribute. Denormal weights (weight decay
-    leaves many) are set to zero: on CPUs they slow every matrix product about tenfold."""
+def export(model: NmpNetwork, path: Path, config: TrainingConfig, extra: dict,
+           log: Optional[TrainingLog] = None) -> None:
+    """TorchScript file plus a JSON sidecar describing how it was trained (with the run's log);
+    the same description, without the per-epoch log, travels inside the model as its
+    training_info attribute. Denormal weights (weight decay leaves many) are set to zero: on
+    CPUs they slow every matrix product about tenfold."""
     path.parent.mkdir(parents=True, exist_ok=True)
     with torch.no_grad():
         for parameter in model.parameters():
@@ -290,7 +324,10 @@ def export(model: NmpNetwork, path: Path, config: TrainingConfig, extra: dict) -
     info = {**extra, **asdict(config), **model_arguments(model),
             "feature_schema_version": model.feature_schema_version, "torch_version": torch.__version__}
     info.setdefault("commit", source_commit())
-    model.training_info = json.dumps({k: v for k, v in info.items() if k not in ("history", "head_metrics")})
+    info["class_weights"] = log.class_weights if log else []
+    model.training_info = json.dumps(info)
+    if log:
+        info.update(history=log.history, head_metrics=log.head_metrics)
     model.weights_sha256 = weights_digest(model)
     torch.jit.script(model).save(str(path))
     path.with_suffix(".json").write_text(json.dumps(info, indent=2))
@@ -318,16 +355,17 @@ def frame_rate_hz(files: Sequence[Path]) -> float:
     return round(1.0 / float(np.median(gaps)), 3) if gaps else float("nan")
 
 
-def graph_sources(files: Sequence[Path], args: argparse.Namespace) -> dict:
+def graph_sources(files: Sequence[Path], recipe: GraphRecipe) -> dict:
     """Where a model's graphs came from, for its metadata."""
     with_velocity = [bool(json.loads(f.read_text())["detector"]["has_velocity"]) for f in files]
-    sources = {"sequences": [f.stem for f in files], "config": str(args.config), "frame_rate_hz": frame_rate_hz(files),
+    sources = {"sequences": [f.stem for f in files], "config": str(recipe.config),
+               "frame_rate_hz": frame_rate_hz(files),
                "use_velocity": any(with_velocity), "velocity_optional": any(with_velocity) and not all(with_velocity),
-               "augmentation": not args.no_augmentation, "commit": source_commit(), "stage": 1,
-               "driver": args.driver}
-    if args.driver_model:
-        driver = json.loads(torch.jit.load(str(args.driver_model)).training_info)
-        sources.update(stage=2, driver_model=str(args.driver_model), driver_commit=driver.get("commit", "unknown"))
+               "augmentation": recipe.augmentation is not None, "commit": source_commit(), "stage": 1,
+               "driver": recipe.driver}
+    if recipe.driver_model:
+        driver = json.loads(torch.jit.load(str(recipe.driver_model)).training_info)
+        sources.update(stage=2, driver_model=str(recipe.driver_model), driver_commit=driver.get("commit", "unknown"))
     return sources
 
 
@@ -338,13 +376,15 @@ def add_graph_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--splits-file", type=Path, default=None, help="splits.json naming each split's scenes")
     parser.add_argument("--config", type=Path, help="pipeline YAML the model will run with")
     parser.add_argument("--no-augmentation", action="store_true", help="graphs as they are")
-    parser.add_argument("--drop-detection", type=float, default=0.1, help="augmentation: P(detection removed)")
-    parser.add_argument("--position-noise", type=float, default=0.1, help="augmentation: xy noise std (m)")
-    parser.add_argument("--end-object", type=float, default=0.1,
+    parser.add_argument("--drop-detection", type=float, default=DEFAULT_AUGMENTATION["drop_detection"],
+                        help="augmentation: P(detection removed)")
+    parser.add_argument("--position-noise", type=float, default=DEFAULT_AUGMENTATION["position_noise"],
+                        help="augmentation: xy noise std (m)")
+    parser.add_argument("--end-object", type=float, default=DEFAULT_AUGMENTATION["end_object"],
                         help="augmentation: P(an object's detections stop at a random time)")
-    parser.add_argument("--drop-track", type=float, default=0.1,
+    parser.add_argument("--drop-track", type=float, default=DEFAULT_AUGMENTATION["drop_track"],
                         help="augmentation: P(a track is left out of a graph, its detections kept)")
-    parser.add_argument("--drop-all-tracks", type=float, default=0.0,
+    parser.add_argument("--drop-all-tracks", type=float, default=DEFAULT_AUGMENTATION["drop_all_tracks"],
                         help="augmentation: P(a graph loses every track, as at a sequence start)")
     parser.add_argument("--driver", default="heuristic",
                         help="stage one: which classifier drives the tracker that makes the graphs (labels always "
@@ -358,10 +398,18 @@ def add_graph_arguments(parser: argparse.ArgumentParser) -> None:
                              "(default: the oracle drives: stage one)")
 
 
-def training_files(args: argparse.Namespace) -> List[Path]:
-    files = sorted(args.sequences.glob("*.json"))
-    if args.split:
-        scenes = set(json.loads(args.splits_file.read_text())[args.split])
+def graph_recipe(args: argparse.Namespace) -> GraphRecipe:
+    """The recipe that add_graph_arguments' options give."""
+    augmentation = None if args.no_augmentation else {name: getattr(args, name) for name in DEFAULT_AUGMENTATION}
+    return GraphRecipe(config=args.config, augmentation=augmentation, driver=args.driver,
+                       driver_model=args.driver_model, seed=args.seed)
+
+
+def training_files(sequences: Path, split: Optional[str] = None, splits_file: Optional[Path] = None) -> List[Path]:
+    """The sequence files of a folder, or of one split of it (splits_file names each split's scenes)."""
+    files = sorted(sequences.glob("*.json"))
+    if split:
+        scenes = set(json.loads(splits_file.read_text())[split])
         files = [f for f in files if f.stem in scenes]
     if not files:
         raise SystemExit("no training sequences")
@@ -379,20 +427,21 @@ def stage_one_drivers(text: str) -> List[str]:
     return drivers
 
 
-def epoch_graphs(files: Sequence[Path], args: argparse.Namespace, epoch: int) -> List[Graph]:
-    """The graphs of one epoch (stage one, or stage two with args.driver_model), augmented with
-    seeds fixed by (seed, epoch, file); stage one's drivers are taken in turn per (file, epoch)."""
+def epoch_graphs(files: Sequence[Path], recipe: GraphRecipe, epoch: int) -> List[Graph]:
+    """The graphs of one epoch (stage one, or stage two with the recipe's driver model), augmented
+    with seeds fixed by (seed, epoch, file); stage one's drivers are taken in turn per (file, epoch)."""
     import ogr3mot_py
 
-    drivers = stage_one_drivers(args.driver)
+    drivers = stage_one_drivers(recipe.driver)
     graphs: List[Graph] = []
     for k, path in enumerate(files):
-        seed = args.seed * 100000 + epoch * 1000 + k
+        seed = recipe.seed * 100000 + epoch * 1000 + k
         augmentation = ogr3mot_py.Augmentation(seed=seed)
-        if not args.no_augmentation:
-            augmentation = ogr3mot_py.Augmentation(args.drop_detection, args.position_noise, args.end_object,
-                                                   args.drop_track, seed, args.drop_all_tracks)
-        graphs += ogr3mot_py.generate_graphs(str(path), str(args.config), augmentation,
-                                             model=str(args.driver_model or ""),
+        if recipe.augmentation is not None:
+            a = recipe.augmentation
+            augmentation = ogr3mot_py.Augmentation(a["drop_detection"], a["position_noise"], a["end_object"],
+                                                   a["drop_track"], seed, a["drop_all_tracks"])
+        graphs += ogr3mot_py.generate_graphs(str(path), str(recipe.config), augmentation,
+                                             model=str(recipe.driver_model or ""),
                                              driver=drivers[(k + epoch) % len(drivers)])
     return graphs

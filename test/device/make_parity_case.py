@@ -9,9 +9,8 @@ from pathlib import Path
 
 import torch
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
-from ogr3mot_tools.graph_shards import load_shard  # noqa: E402
-from ogr3mot_tools.nmp import MODEL_INPUTS, graph_tensors  # noqa: E402
+from ogr3mot_tools.graph_shards import load_shard
+from ogr3mot_tools.nmp import MODEL_INPUTS, graph_tensors
 
 
 def scores(model: torch.jit.ScriptModule, inputs: list, device: str) -> list:

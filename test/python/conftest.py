@@ -1,17 +1,15 @@
-"""pytest set-up: the project's Python tools live in scripts/; small fixtures are made here."""
+"""pytest set-up: small fixtures are made here; the project's tools (ogr3mot_tools) are the
+package that scripts/setup.sh installs into the venv."""
 from __future__ import annotations
 
 import math
 import os
-import sys
 from pathlib import Path
 
 import pytest
+from ogr3mot_tools.sequence import Box, Detection, Frame, GroundTruth, Sequence
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO_ROOT / "scripts"))
-
-from ogr3mot_tools.sequence import Box, Detection, Frame, GroundTruth, Sequence  # noqa: E402
 
 
 def linear_scene(name: str, num_frames: int = 20, period: float = 0.5, num_objects: int = 3,

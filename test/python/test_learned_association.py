@@ -73,14 +73,15 @@ def test_training_lowers_the_loss_and_the_export_runs_identically_in_cpp(scenes,
     graphs = [g for path in scenes for g in py.generate_graphs(str(path), str(CONFIG))]
     config = TrainingConfig(iterations=2, epochs=3, batch_size=8, seed=1)
     torch.manual_seed(1)
-    model = train(NmpNetwork(iterations=2, use_velocity=True), lambda epoch: graphs, config)
-    assert config.history[-1] < config.history[0]
-    first, last = config.head_metrics[0], config.head_metrics[-1]
+    model, log = train(NmpNetwork(iterations=2, use_velocity=True), lambda epoch: graphs, config)
+    assert log.history[-1] < log.history[0]
+    first, last = log.head_metrics[0], log.head_metrics[-1]
     assert last["detection_edge"]["accuracy"] > first["detection_edge"]["accuracy"]
 
     path = tmp_path / "model.pt"
-    export(model, path, config, {"test": True})
-    assert json.loads(path.with_suffix(".json").read_text())["iterations"] == 2
+    export(model, path, config, {"test": True}, log)
+    sidecar = json.loads(path.with_suffix(".json").read_text())
+    assert sidecar["iterations"] == 2 and sidecar["history"] == log.history
     cpp = py.NmpClassifier(str(path), "cpu", 3, True)
     for g in graphs[5:9]:
         with torch.no_grad():
@@ -103,23 +104,21 @@ def test_training_lowers_the_loss_and_the_export_runs_identically_in_cpp(scenes,
 
 
 def test_a_model_trained_with_and_without_velocities_runs_on_a_detector_without_them(scenes, tmp_path) -> None:
-    import argparse
-
     from ogr3mot_tools.synthetic import DetectorModel
-    from ogr3mot_tools.training import graph_sources
+    from ogr3mot_tools.training import GraphRecipe, graph_sources
 
     py = bindings()
     blind = tmp_path / "blind.json"
     write_sequence(generate_scene("blind", 600, SceneConfig(duration_s=8.0, objects=15,
                                                             detector=DetectorModel(has_velocity=False))), blind)
-    args = argparse.Namespace(config=CONFIG, no_augmentation=False, driver="heuristic", driver_model=None)
-    mixed = graph_sources([scenes[0], blind], args)
+    mixed = graph_sources([scenes[0], blind], GraphRecipe(CONFIG))
     assert mixed["use_velocity"] and mixed["velocity_optional"]
-    assert not graph_sources(scenes, args)["velocity_optional"]
+    assert not graph_sources(scenes, GraphRecipe(CONFIG))["velocity_optional"]
 
     graphs = [g for path in (scenes[0], blind) for g in py.generate_graphs(str(path), str(CONFIG))]
     config = TrainingConfig(iterations=1, epochs=1, batch_size=8, seed=3)
-    model = train(NmpNetwork(iterations=1, velocity_optional=mixed["velocity_optional"]), lambda epoch: graphs, config)
+    model, _ = train(NmpNetwork(iterations=1, velocity_optional=mixed["velocity_optional"]),
+                     lambda epoch: graphs, config)
     path = tmp_path / "mixed.pt"
     export(model, path, config, mixed)
     for configured_velocity in (True, False):  # a detection without velocity has zero features either way
@@ -151,19 +150,20 @@ def test_shards_keep_the_graphs_and_an_interrupted_training_resumes_identically(
         torch.manual_seed(2)
         return train(NmpNetwork(iterations=1), lambda epoch: loaded, config, checkpoints=folder), config
 
-    straight, straight_config = run(2, tmp_path / "straight")
+    (straight, straight_log), _ = run(2, tmp_path / "straight")
     run(1, tmp_path / "broken")  # stops after one epoch
-    resumed, resumed_config = run(2, tmp_path / "broken")
-    assert resumed_config.history == pytest.approx(straight_config.history, abs=1e-6)
+    (resumed, resumed_log), resumed_config = run(2, tmp_path / "broken")
+    assert resumed_log.history == pytest.approx(straight_log.history, abs=1e-6)
     for (name, a), b in zip(straight.state_dict().items(), resumed.state_dict().values()):
         torch.testing.assert_close(a, b, msg=name)
     log = (tmp_path / "broken" / "training_log.csv").read_text().splitlines()
     assert len(log) == 3 and log[0].startswith("epoch,loss,detection_accuracy")
 
     # A final checkpoint exports elsewhere to the same model, with its provenance inside.
-    save_checkpoint(tmp_path / "final.pt", resumed, None, resumed_config, {"frame_rate_hz": 2.0})
-    model, config, sources = model_from_checkpoint(tmp_path / "final.pt")
-    export(model, tmp_path / "model.pt", config, sources)
+    save_checkpoint(tmp_path / "final.pt", resumed, None, resumed_config, resumed_log, {"frame_rate_hz": 2.0})
+    model, config, log, sources = model_from_checkpoint(tmp_path / "final.pt")
+    assert config == resumed_config and log == resumed_log
+    export(model, tmp_path / "model.pt", config, sources, log)
     info = json.loads(torch.jit.load(str(tmp_path / "model.pt")).training_info)
     assert info["frame_rate_hz"] == 2.0 and info["iterations"] == 1 and info["commit"]
     cpp = py.NmpClassifier(str(tmp_path / "model.pt"), "cpu", 3, True)

@@ -13,8 +13,8 @@ from ogr3mot_tools.nmp import NmpNetwork
 from ogr3mot_tools.sequence import write_sequence
 from ogr3mot_tools.shortcut import shortcut_statistics
 from ogr3mot_tools.synthetic import DetectorModel, SceneConfig, generate_scene
-from ogr3mot_tools.training import (TrainingConfig, add_graph_arguments, batch_loss, class_weights, collate,
-                                    epoch_graphs, make_optimiser, scheduled_rate)
+from ogr3mot_tools.training import (GraphRecipe, TrainingConfig, add_graph_arguments, batch_loss, class_weights,
+                                    collate, epoch_graphs, graph_recipe, make_optimiser, scheduled_rate)
 
 CONFIG = REPO_ROOT / "config" / "tracker.yaml"
 
@@ -79,8 +79,8 @@ def test_balanced_loss_weighs_each_element_by_its_class() -> None:
     model = NmpNetwork(iterations=0)
     inputs, labels = collate([one_hot_graph([2, 4, 4])])
     plain = batch_loss(model, inputs, labels, TrainingConfig())
-    unit = batch_loss(model, inputs, labels, TrainingConfig(class_weights=[1.0] * 7))
-    doubled = batch_loss(model, inputs, labels, TrainingConfig(class_weights=[2.0] * 7))
+    unit = batch_loss(model, inputs, labels, TrainingConfig(), [1.0] * 7)
+    doubled = batch_loss(model, inputs, labels, TrainingConfig(), [2.0] * 7)
     assert torch.allclose(plain, unit) and torch.allclose(doubled, 2 * plain)
 
 
@@ -118,10 +118,11 @@ def scenes(tmp_path_factory) -> Path:
     return folder
 
 
-def recipe_arguments(folder: Path, *extra: str) -> argparse.Namespace:
+def recipe_arguments(folder: Path, *extra: str) -> GraphRecipe:
+    """The recipe that train.py's command line gives (the defaults are the paper's)."""
     parser = argparse.ArgumentParser()
     add_graph_arguments(parser)
-    return parser.parse_args(["--sequences", str(folder), "--config", str(CONFIG), *extra])
+    return graph_recipe(parser.parse_args(["--sequences", str(folder), "--config", str(CONFIG), *extra]))
 
 
 def test_default_training_graphs_carry_no_track_edge_shortcut(scenes) -> None:

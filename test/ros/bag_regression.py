@@ -2,17 +2,12 @@
 """rostest node: plays a bag of scripts/make_bag.py through the running pipeline in lockstep and
 fails when the tracks got worse than the recorded thresholds: frames answered, MOTA against the
 bag's ground truth, ID switches (test/ros/bag_regression.test passes them as private params)."""
-import sys
 import unittest
-from pathlib import Path
 
 import rospy
 import rostest
 
-# Installed beside ogr3mot_tools (lib/ogr3mot); in the source tree the tools are in scripts/.
-HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE if (HERE / "ogr3mot_tools").is_dir() else HERE.parents[1] / "scripts"))
-from ogr3mot_tools.bag_replay import LockstepPlayer, clear_mot, read_bag_frames, summary  # noqa: E402
+from ogr3mot_tools.bag_replay import LockstepPlayer, clear_mot, read_bag_frames, summary
 
 
 class BagRegression(unittest.TestCase):

@@ -7,19 +7,16 @@ and the classifier as private params)."""
 import json
 import math
 import subprocess
-import sys
 import tempfile
 import unittest
 from pathlib import Path
 
-import rospkg
 import rospy
 import rostest
 
-sys.path.insert(0, rospkg.RosPack().get_path("ogr3mot") + "/scripts")
-from ogr3mot_tools.bag_replay import BagFrame, LockstepPlayer  # noqa: E402
-from ogr3mot_tools.ros_messages import FrameConverter  # noqa: E402
-from ogr3mot_tools.sequence import read_sequence  # noqa: E402
+from ogr3mot_tools.bag_replay import BagFrame, LockstepPlayer
+from ogr3mot_tools.ros_messages import FrameConverter
+from ogr3mot_tools.sequence import read_sequence
 
 # Stamps start here: ROS time 0 means "latest" to tf, and the tracker only uses time differences.
 START_S = 1000.0

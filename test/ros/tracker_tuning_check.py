@@ -3,7 +3,6 @@
 thresholds (the test launch loads kitti_nmp.yaml: node 0.3, edge 0.4, min score 0, max time
 since update of tracker_kitti.yaml), not from the .cfg defaults (0.5 / 0.5), and a new value
 is in force once the next frame is tracked (the tracker's diagnostics say which values run)."""
-import sys
 import time
 import unittest
 from pathlib import Path
@@ -16,12 +15,11 @@ from diagnostic_msgs.msg import DiagnosticArray
 from dynamic_reconfigure.client import Client
 from geometry_msgs.msg import Vector3
 from ogr3mot.msg import Detection3D, Detection3DArray, Track3DArray
+from ogr3mot_tools.nmp import weights_digest
 
 SERVER = "/ogr3mot_tracker"
 PACKAGE = Path(rospkg.RosPack().get_path("ogr3mot"))
 MODEL = PACKAGE / "models" / "kitti.pt"  # kitti_nmp.yaml's model
-sys.path.insert(0, str(PACKAGE / "scripts"))
-from ogr3mot_tools.nmp import weights_digest  # noqa: E402
 
 
 class TrackerTuning(unittest.TestCase):

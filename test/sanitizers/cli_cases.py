@@ -12,9 +12,8 @@ import tempfile
 from pathlib import Path
 from xml.sax.saxutils import escape
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
-from ogr3mot_tools.sequence import sequence_to_json  # noqa: E402
-from ogr3mot_tools.synthetic import SceneConfig, generate_scene  # noqa: E402
+from ogr3mot_tools.sequence import sequence_to_json
+from ogr3mot_tools.synthetic import SceneConfig, generate_scene
 
 REPORTS = ("ERROR: AddressSanitizer", "ERROR: LeakSanitizer", "runtime error:")
 
