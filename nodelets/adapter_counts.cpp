@@ -3,7 +3,7 @@
 namespace ogr3mot::ros {
 
 AdapterCounts::AdapterCounts(::ros::NodeHandle& nh, ::ros::NodeHandle& pnh, std::string name)
-    : name_(std::move(name)), diagnostics_(nh, pnh) {
+    : name_(std::move(name)), logger_(pnh.getNamespace()), diagnostics_(nh, pnh) {
   diagnostics_.setHardwareID("none");
   diagnostics_.add(name_, this, &AdapterCounts::diagnose);
   timer_ = nh.createTimer(::ros::Duration(1.0),
@@ -18,10 +18,10 @@ std::optional<ObjectClass> AdapterCounts::classOf(const LabelMap& labels,
   if (entry.kind == LabelMap::Kind::kIgnored) {
     ++reasons_["dropped: ignored label"];
   } else if (unmapped_[label]++ == 0) {
-    ROS_WARN(
-        "ogr3mot %s: label '%s' is not in the label map: its detections are dropped and "
-        "counted (add it to the map, as a class or 'ignore')",
-        name_.c_str(), label.c_str());
+    ROS_WARN_NAMED(logger_,
+                   "%s: label '%s' is not in the label map: its detections are dropped and "
+                   "counted (add it to the map, as a class or 'ignore')",
+                   logger_.c_str(), label.c_str());
   }
   return std::nullopt;
 }

@@ -30,7 +30,8 @@ class AdapterCounts {
  private:
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
-  std::string name_;
+  std::string name_;    // of the diagnostics status (the converter's)
+  std::string logger_;  // the nodelet's name: logger and first word of every message
   diagnostic_updater::Updater diagnostics_;
   ::ros::Timer timer_;
   std::mutex mutex_;

@@ -59,7 +59,7 @@ BevBox boxOf(const ogr3mot::Track3D& track) {
 }  // namespace
 
 BevImage::BevImage(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
-    : renderer_(styleFrom(pnh)), tf_listener_(tf_buffer_, nh) {
+    : name_(pnh.getNamespace()), renderer_(styleFrom(pnh)), tf_listener_(tf_buffer_, nh) {
   image_publisher_ = nh.advertise<sensor_msgs::Image>("bev_image", 2);
   track_subscriber_ = nh.subscribe("tracks", 10, &BevImage::onTracks, this);
   detection_subscriber_ = nh.subscribe<ogr3mot::Detection3DArray>(
@@ -90,8 +90,10 @@ BevFrame BevImage::frameFor(const ogr3mot::Track3DArray& tracks) {
               {converted.detection->box, converted.detection->object_class, 0});
       }
     } catch (const tf2::TransformException& error) {
-      ROS_WARN_THROTTLE(5.0, "bev_image: no transform for the detections (%s); drawing tracks only",
-                        error.what());
+      ROS_WARN_THROTTLE_NAMED(5.0, name_,
+                              "%s: no transform for the detections (%s); drawing "
+                              "tracks only",
+                              name_.c_str(), error.what());
     }
   }
   if (const auto truth = withStamp<ogr3mot::Track3DArray>(ground_truth_, tracks.header.stamp)) {

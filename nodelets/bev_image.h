@@ -29,6 +29,7 @@ class BevImage {
  private:
   void onTracks(const ogr3mot::Track3DArray::ConstPtr& tracks);
 
+  std::string name_;  // the nodelet's: logger and first word of every message
   BevRenderer renderer_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;

@@ -16,7 +16,7 @@ DetectionValidatorConfig readValidatorConfig(const ::ros::NodeHandle& pnh) {
 }  // namespace
 
 DetectionFilter::DetectionFilter(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
-    : nh_(nh), validator_(readValidatorConfig(pnh)) {
+    : nh_(nh), name_(pnh.getNamespace()), validator_(readValidatorConfig(pnh)) {
   publisher_ = nh_.advertise<ogr3mot::Detection3DArray>("detections_out", 10);
   subscriber_ = nh_.subscribe("detections_in", 10, &DetectionFilter::onDetections, this);
 }
@@ -38,8 +38,9 @@ void DetectionFilter::onDetections(const ogr3mot::Detection3DArray::ConstPtr& me
     publisher_.publish(message);
     return;
   }
-  ROS_WARN_THROTTLE(5.0, "ogr3mot: dropped %zu of %zu detections (%lu dropped in total)", dropped,
-                    message->detections.size(), static_cast<unsigned long>(rejections_.total()));
+  ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: dropped %zu of %zu detections (%lu dropped in total)",
+                          name_.c_str(), dropped, message->detections.size(),
+                          static_cast<unsigned long>(rejections_.total()));
   auto filtered = boost::make_shared<ogr3mot::Detection3DArray>();
   filtered->header = message->header;
   filtered->detections.reserve(message->detections.size() - dropped);

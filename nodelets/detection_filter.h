@@ -2,6 +2,8 @@
 
 #include <ros/ros.h>
 
+#include <string>
+
 #include "messages.h"  // first: see messages.h
 #include "ogr3mot/detection_validator.h"
 
@@ -22,6 +24,7 @@ class DetectionFilter {
   void onDetections(const ogr3mot::Detection3DArray::ConstPtr& message);
 
   ::ros::NodeHandle nh_;
+  std::string name_;  // the nodelet's: logger and first word of every message
   DetectionValidator validator_;
   RejectionCounter rejections_;
   ::ros::Publisher publisher_;

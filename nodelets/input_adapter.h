@@ -29,7 +29,8 @@ class InputAdapter {
         counts_(nh_, pnh, Converter::kName) {
     publisher_ = nh_.advertise<ogr3mot::Detection3DArray>("detections_out", 10);
     subscriber_ = nh_.subscribe("detections_in", 10, &InputAdapter::onInput, this);
-    ROS_INFO("ogr3mot %s: %zu labels mapped", Converter::kName, labels_.size());
+    ROS_INFO_NAMED(pnh.getNamespace(), "%s: %zu %s labels mapped", pnh.getNamespace().c_str(),
+                   labels_.size(), Converter::kName);
   }
 
  private:

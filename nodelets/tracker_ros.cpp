@@ -5,6 +5,7 @@
 #include <tf2_eigen/tf2_eigen.h>
 
 #include <boost/make_shared.hpp>
+#include <cmath>
 
 #include "message_conversions.h"
 #include "ogr3mot/pipeline_classifier.h"
@@ -13,6 +14,10 @@
 namespace ogr3mot::ros {
 
 namespace {
+
+// Detection stamps this far from the ROS clock mean a bag replayed without simulated time or a
+// detector clock that is not synchronised: latencies and tf lookups are wrong, so say it once.
+constexpr double kClockMismatchS = 60.0;
 
 PipelineConfig readPipelineConfig(const ::ros::NodeHandle& pnh) {
   std::string config_file;
@@ -31,7 +36,7 @@ PipelineConfig readPipelineConfig(const ::ros::NodeHandle& pnh) {
 }  // namespace
 
 TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
-    : nh_(nh), pnh_(pnh), log_(::ros::this_node::getName()), tf_listener_(tf_buffer_, nh) {
+    : nh_(nh), pnh_(pnh), name_(pnh.getNamespace()), log_(name_), tf_listener_(tf_buffer_, nh) {
   pnh_.param<std::string>("fixed_frame", fixed_frame_, "odom");
   pnh_.param<std::string>("output_frame", output_frame_, "");
   if (output_frame_ == fixed_frame_) output_frame_.clear();  // tracks is already in it
@@ -44,8 +49,8 @@ TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   config_ = readPipelineConfig(pnh_);
   tracker_ =
       std::make_unique<Tracker>(config_.tracker, makePipelineClassifier(config_, log_), log_);
-  ROS_INFO("ogr3mot tracker: classifier %s, fixed frame '%s', T = %zu", config_.classifier.c_str(),
-           fixed_frame_.c_str(), config_.tracker.window_frames);
+  ROS_INFO_NAMED(name_, "%s: classifier %s, fixed frame '%s', T = %zu", name_.c_str(),
+                 config_.classifier.c_str(), fixed_frame_.c_str(), config_.tracker.window_frames);
 
   tuning_ = tracker_->liveTuning();
   weights_digest_ = tracker_->classifierWeightsDigest();
@@ -100,8 +105,8 @@ TrackerRos::~TrackerRos() {
     drops_["shutdown"] += unprocessed;  // the books balance to the last message
   }
   if (unprocessed > 0) {
-    ROS_WARN("ogr3mot tracker: stopped with %zu message(s) not tracked (counted as 'shutdown')",
-             unprocessed);
+    ROS_WARN_NAMED(name_, "%s: stopped with %zu message(s) not tracked (counted as 'shutdown')",
+                   name_.c_str(), unprocessed);
   }
   // The tracker owns the classifier (libtorch/CUDA objects for nmp): released here, while the
   // nodelet is unloaded, never by a static destructor.
@@ -127,6 +132,23 @@ void TrackerRos::onArrival(const ogr3mot::Detection3DArray::ConstPtr& message) {
   ++received_;
   last_arrival_ = ::ros::WallTime::now();
   waiting_[message.get()] = last_arrival_;
+  if (!clock_mismatch_warned_) warnOnClockMismatch(message->header.stamp);
+}
+
+// mutex_ held.
+void TrackerRos::warnOnClockMismatch(const ::ros::Time& stamp) {
+  const ::ros::Time now = ::ros::Time::now();
+  if (now.isZero()) return;  // simulated time before the first /clock message
+  const double behind_s = (now - stamp).toSec();
+  if (std::abs(behind_s) <= kClockMismatchS) return;
+  clock_mismatch_warned_ = true;
+  ROS_WARN_NAMED(name_,
+                 "%s: detection stamps are %.0f s %s the ROS clock (%s time). Replaying a bag? "
+                 "Set /use_sim_time true before the nodes start and play it with 'rosbag play "
+                 "--clock' (docs/ros.md, bags and replay). Otherwise synchronise the detector's "
+                 "clock: latencies and tf lookups are wrong until then.",
+                 name_.c_str(), std::abs(behind_s), behind_s > 0 ? "behind" : "ahead of",
+                 ::ros::Time::isSimTime() ? "simulated" : "wall");
 }
 
 void TrackerRos::expireWaiting() {
@@ -138,10 +160,10 @@ void TrackerRos::expireWaiting() {
       continue;
     }
     countDrop("transform_timeout");
-    ROS_WARN_THROTTLE(5.0,
-                      "ogr3mot tracker: detections waited more than %.2f s for a transform "
-                      "to '%s'",
-                      tf_timeout_s_, fixed_frame_.c_str());
+    ROS_WARN_THROTTLE_NAMED(5.0, name_,
+                            "%s: detections waited more than %.2f s for a transform "
+                            "to '%s'",
+                            name_.c_str(), tf_timeout_s_, fixed_frame_.c_str());
     it = waiting_.erase(it);
   }
 }
@@ -164,8 +186,9 @@ void TrackerRos::onTransformFailure(const ogr3mot::Detection3DArray::ConstPtr& m
   const std::lock_guard<std::mutex> lock(mutex_);
   if (waiting_.erase(message.get()) == 0) return;  // already dropped on timeout
   countDrop(name);
-  ROS_WARN_THROTTLE(5.0, "ogr3mot tracker: dropped detections in frame '%s' at %.3f: %s",
-                    message->header.frame_id.c_str(), message->header.stamp.toSec(), name);
+  ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: dropped detections in frame '%s' at %.3f: %s",
+                          name_.c_str(), message->header.frame_id.c_str(),
+                          message->header.stamp.toSec(), name);
 }
 
 bool TrackerRos::onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
@@ -197,7 +220,7 @@ void TrackerRos::workerLoop() {
     }
     if (reset) {
       tracker_->reset();
-      ROS_WARN("ogr3mot tracker: reset by service call, all tracks dropped");
+      ROS_WARN_NAMED(name_, "%s: reset by service call, all tracks dropped", name_.c_str());
     }
     if (message) process(message);
   }
@@ -211,8 +234,8 @@ void TrackerRos::publishInOutputFrame(const ogr3mot::Track3DArray& tracks) {
   } catch (const tf2::TransformException& error) {
     const std::lock_guard<std::mutex> lock(mutex_);
     ++local_tracks_failed_;
-    ROS_WARN_THROTTLE(5.0, "ogr3mot tracker: no local_tracks in '%s': %s", output_frame_.c_str(),
-                      error.what());
+    ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: no local_tracks in '%s': %s", name_.c_str(),
+                            output_frame_.c_str(), error.what());
     return;
   }
   auto local = boost::make_shared<ogr3mot::Track3DArray>();
@@ -240,14 +263,15 @@ void TrackerRos::applyTuning(const LiveTuning& tuning) {
   try {
     tracker_->retune(tuning);
   } catch (const std::invalid_argument& error) {  // the .cfg's ranges are the tracker's
-    ROS_ERROR("ogr3mot tracker: reconfigure refused: %s", error.what());
+    ROS_ERROR_NAMED(name_, "%s: reconfigure refused: %s", name_.c_str(), error.what());
     return;
   }
   tuning_ = tuning;  // a heuristic fallback keeps it: it replaces the classifier, not the tracker
-  ROS_INFO(
-      "ogr3mot tracker: node threshold %.3f, edge threshold %.3f, min score %.3f, max time "
-      "since update %.2f s from the next frame on",
-      tuning.node_threshold, tuning.edge_threshold, tuning.min_score, tuning.max_time_since_update);
+  ROS_INFO_NAMED(name_,
+                 "%s: node threshold %.3f, edge threshold %.3f, min score %.3f, max time "
+                 "since update %.2f s from the next frame on",
+                 name_.c_str(), tuning.node_threshold, tuning.edge_threshold, tuning.min_score,
+                 tuning.max_time_since_update);
 }
 
 void TrackerRos::process(const ogr3mot::Detection3DArray::ConstPtr& message) {
@@ -259,7 +283,7 @@ void TrackerRos::process(const ogr3mot::Detection3DArray::ConstPtr& message) {
     } catch (const tf2::TransformException& error) {
       const std::lock_guard<std::mutex> lock(mutex_);
       countDrop("transform_failed");
-      ROS_WARN_THROTTLE(5.0, "ogr3mot tracker: %s", error.what());
+      ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: %s", name_.c_str(), error.what());
       return;
     }
   }
@@ -287,17 +311,17 @@ void TrackerRos::onTrackerError(const std::string& what) {
   const std::lock_guard<std::mutex> lock(mutex_);
   countDrop("tracker_error");
   last_error_ = what;
-  ROS_ERROR_THROTTLE(1.0,
-                     "ogr3mot tracker: tracking a frame failed, frame dropped and tracks "
-                     "reset: %s",
-                     what.c_str());
+  ROS_ERROR_THROTTLE_NAMED(1.0, name_,
+                           "%s: tracking a frame failed, frame dropped and tracks "
+                           "reset: %s",
+                           name_.c_str(), what.c_str());
   if (fall_back) {
     classifier_fallback_ = true;
     weights_digest_ = tracker_->classifierWeightsDigest();
-    ROS_ERROR(
-        "ogr3mot tracker: classifier '%s' failed %d frames in a row: the heuristic "
-        "classifier runs from now on",
-        config_.classifier.c_str(), kMaxConsecutiveErrors);
+    ROS_ERROR_NAMED(name_,
+                    "%s: classifier '%s' failed %d frames in a row: the heuristic "
+                    "classifier runs from now on",
+                    name_.c_str(), config_.classifier.c_str(), kMaxConsecutiveErrors);
   }
 }
 
@@ -390,7 +414,7 @@ void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("end-to-end latency (s, max)", max_latency_s_);
   status.add("deadline (s)", deadline_s_);
   status.add("deadline misses", deadline_misses_);
-  status.add("nodelet", pnh_.getNamespace());
+  status.add("nodelet", name_);
   status.add("tracker resets (time jumped back)", tracker_counters_.resets);
   status.add("tracker resets (service)", service_resets_);
   status.add("seconds since the last detections",

@@ -39,6 +39,8 @@ namespace ogr3mot::ros {
 //                          time) after the first
 //   ~output_frame ("")     when set: the tracks also on local_tracks in this frame (e.g.
 //                          base_link), at the input stamp, for planners
+// Detection stamps more than a minute from the ROS clock (a bag played without sim time) get
+// one warning that says what to do.
 //   dynamic_reconfigure (cfg/TrackerTuning.cfg): node/edge thresholds, min score and termination
 //   time, starting from the YAML's values, applied by the worker between two frames.
 // Every input message yields one output message or one counted drop reason. Work runs on its own
@@ -57,6 +59,7 @@ class TrackerRos {
 
  private:
   void onArrival(const ogr3mot::Detection3DArray::ConstPtr& message);
+  void warnOnClockMismatch(const ::ros::Time& stamp);
   void onDetections(const ogr3mot::Detection3DArray::ConstPtr& message);
   void expireWaiting();
   void onTransformFailure(const ogr3mot::Detection3DArray::ConstPtr& message,
@@ -81,6 +84,9 @@ class TrackerRos {
   double deadline_s_ = 0.1;
   double tf_timeout_s_ = 0.2;
   double input_timeout_s_ = 1.0;
+  // The nodelet's name (its private namespace; the node's in the plain node): the logger of
+  // every message, and its first word.
+  std::string name_;
   RosLogSink log_;
   PipelineConfig config_;             // kept for the heuristic fallback
   std::unique_ptr<Tracker> tracker_;  // used by the worker thread only
@@ -99,8 +105,9 @@ class TrackerRos {
   std::optional<LiveTuning> pending_tuning_;  // from dynamic_reconfigure, for the next frame
   LiveTuning tuning_;                         // in force (diagnostics)
   std::uint64_t received_ = 0;
-  ::ros::WallTime last_arrival_;      // of the newest detections message
-  std::uint64_t service_resets_ = 0;  // ~reset calls
+  ::ros::WallTime last_arrival_;        // of the newest detections message
+  bool clock_mismatch_warned_ = false;  // stamps far from the ROS clock: warned once
+  std::uint64_t service_resets_ = 0;    // ~reset calls
   std::uint64_t published_ = 0;
   std::map<std::string, std::uint64_t> drops_;
   RejectionCounter rejected_labels_;

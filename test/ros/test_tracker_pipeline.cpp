@@ -1,11 +1,13 @@
 // The tracker pipeline through real nodelets: detections in a moving sensor frame -> tracks in
 // the fixed frame, markers with deletion, the time-jump reset, diagnostics, malformed input, one
-// output per input, and zero-copy delivery inside one process.
+// output per input, zero-copy delivery inside one process, and the warning on stamps far from
+// the clock.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <gtest/gtest.h>
 #include <nodelet/loader.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_msgs/TFMessage.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -260,6 +262,50 @@ TEST(PipelineInProcess, TracksReachEveryConsumerWithoutACopy) {
   ASSERT_TRUE(waitFor([&] { return first.size() == 1 && second.size() == 1; }, 10.0));
   EXPECT_EQ(first.all()[0].get(), second.all()[0].get()) << "the tracks were copied";
   EXPECT_TRUE(loader.unload("/zero_copy_tracker"));
+}
+
+// A bag played without simulated time: stamps ~1.8e9 s behind the wall clock. The frames are
+// tracked, and one warning, under the nodelet's name, says what to do.
+TEST(PipelineInProcess, StampsFarFromTheClockGetOneWarningThatSaysWhatToDo) {
+  nodelet::Loader loader(false);
+  nodelet::M_string remappings{{"detections", "/old_detections"}, {"tracks", "/old_tracks"}};
+  ros::NodeHandle("/old_stamp_tracker").setParam("fixed_frame", "odom");
+  ASSERT_TRUE(loader.load("/old_stamp_tracker", "ogr3mot/TrackerNodelet", remappings, {}));
+  ros::NodeHandle nh;
+  Inbox<ogr3mot::Track3DArray> tracks;
+  Inbox<rosgraph_msgs::Log> log;
+  ros::Subscriber sub =
+      nh.subscribe("/old_tracks", 10, &Inbox<ogr3mot::Track3DArray>::onMessage, &tracks);
+  ros::Subscriber rosout =
+      nh.subscribe("/rosout", 100, &Inbox<rosgraph_msgs::Log>::onMessage, &log);
+  ros::Publisher pub = nh.advertise<ogr3mot::Detection3DArray>("/old_detections", 10);
+  ASSERT_TRUE(
+      waitFor([&] { return pub.getNumSubscribers() > 0 && sub.getNumPublishers() > 0; }, 20.0));
+  for (int k = 0; k < 3; ++k) {
+    auto message = boost::make_shared<ogr3mot::Detection3DArray>();
+    message->header.stamp = ros::Time(1000.0 + 0.5 * k);  // a bag's stamps, on wall time
+    message->header.frame_id = "odom";
+    message->detections.push_back(car(10.0, 0.0));
+    pub.publish(message);
+    ros::WallDuration(0.2).sleep();
+  }
+  ASSERT_TRUE(waitFor([&] { return tracks.size() == 3; }, 10.0));
+  const auto warnings = [&] {
+    std::size_t count = 0;
+    for (const auto& line : log.all()) {
+      const std::string& text = line->msg;
+      if (text.find("detection stamps are") == std::string::npos) continue;
+      EXPECT_EQ(text.rfind("/old_stamp_tracker: ", 0), 0u) << text;
+      EXPECT_NE(text.find("behind the ROS clock (wall time)"), std::string::npos) << text;
+      EXPECT_NE(text.find("/use_sim_time true"), std::string::npos) << text;
+      EXPECT_NE(text.find("rosbag play --clock"), std::string::npos) << text;
+      ++count;
+    }
+    return count;
+  };
+  EXPECT_TRUE(waitFor([&] { return warnings() >= 1; }, 5.0));
+  EXPECT_EQ(warnings(), 1u) << "one warning, not one per frame";
+  EXPECT_TRUE(loader.unload("/old_stamp_tracker"));
 }
 
 // A model that throws (here on frames of more than 5 detections; in the field a TorchScript
