@@ -46,7 +46,7 @@ apt_packages=(
   libopenblas0-pthread  # else Debian's torch multiplies with the reference BLAS (measured 3x slower)
   nlohmann-json3-dev libyaml-cpp-dev libssl-dev
   clang-14 libclang-rt-14-dev  # libFuzzer harnesses (scripts/fuzz.sh)
-  clang-format-14  # scripts/lint.sh
+  clang-format-14 clang-tidy-14  # scripts/lint.sh
   xvfb xauth imagemagick
 )
 [ "$with_rviz" -eq 1 ] && apt_packages+=(rviz)

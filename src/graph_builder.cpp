@@ -44,7 +44,7 @@ const pcl::Indices kAllPoints;
 // The builder's state: the per-frame indices (KD-trees) and the buffers reused frame to frame.
 class GraphBuilder::Impl {
  public:
-  explicit Impl(GraphBuilderConfig config) : config_(std::move(config)) {}
+  explicit Impl(const GraphBuilderConfig& config) : config_(config) {}
 
   void build(const FrameWindow& window, const std::vector<TrackRecord>& tracks,
              TrackingGraph& graph);
@@ -98,8 +98,7 @@ class GraphBuilder::Impl {
   std::uint64_t dropped_edges_ = 0;
 };
 
-GraphBuilder::GraphBuilder(GraphBuilderConfig config)
-    : impl_(std::make_unique<Impl>(std::move(config))) {}
+GraphBuilder::GraphBuilder(GraphBuilderConfig config) : impl_(std::make_unique<Impl>(config)) {}
 GraphBuilder::~GraphBuilder() = default;
 GraphBuilder::GraphBuilder(GraphBuilder&&) noexcept = default;
 GraphBuilder& GraphBuilder::operator=(GraphBuilder&&) noexcept = default;

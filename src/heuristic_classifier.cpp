@@ -21,7 +21,7 @@ float unitClamp(double value) {
 
 HeuristicClassifier::HeuristicClassifier(GraphBuilderConfig graph_config,
                                          HeuristicClassifierConfig config)
-    : graph_config_(std::move(graph_config)), config_(config) {}
+    : graph_config_(graph_config), config_(config) {}
 
 void HeuristicClassifier::classify(const TrackingGraph& graph, GraphScores& scores) {
   scores.detection.resize(graph.numDetections());

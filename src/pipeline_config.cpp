@@ -18,8 +18,8 @@ constexpr double kMaxNoise = 1e6;  // any Kalman noise entry above this is a typ
 // can be reported.
 class Section {
  public:
-  Section(const std::string& file, std::string name, YAML::Node node)
-      : file_(file), name_(std::move(name)), node_(std::move(node)) {
+  Section(const std::string& file, std::string name, const YAML::Node& node)
+      : file_(file), name_(std::move(name)), node_(node) {
     if (node_ && !node_.IsMap()) fail("must be a mapping");
   }
 

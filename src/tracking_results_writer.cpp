@@ -16,7 +16,9 @@ TrackingResultsWriter::TrackingResultsWriter(const std::string& path,
 }
 
 TrackingResultsWriter::~TrackingResultsWriter() {
-  if (!closed_) close();
+  // Reached without close() only on an error path, whose own error is the one to report: the
+  // file is ended as far as it goes, and a destructor never throws.
+  finish();
 }
 
 void TrackingResultsWriter::addSample(const std::string& sample_token, const std::string& scene,
@@ -54,12 +56,16 @@ void TrackingResultsWriter::addSample(const std::string& sample_token, const std
   ++samples_;
 }
 
-void TrackingResultsWriter::close() {
-  if (closed_) return;
+bool TrackingResultsWriter::finish() noexcept {
+  if (closed_) return true;
+  closed_ = true;
   out_ << "}}\n";
   out_.close();
-  closed_ = true;
-  if (!out_) throw std::runtime_error(path_ + ": writing the tracking results failed");
+  return static_cast<bool>(out_);
+}
+
+void TrackingResultsWriter::close() {
+  if (!finish()) throw std::runtime_error(path_ + ": writing the tracking results failed");
 }
 
 }  // namespace ogr3mot

@@ -19,7 +19,7 @@ struct NmpModelInfo {
   int iterations = 0;
   bool use_velocity = true;
   bool velocity_optional = false;  // trained with and without velocities: runs under either
-  std::string weights_sha256;  // of the loaded weights, computed at load
+  std::string weights_sha256;      // of the loaded weights, computed at load
 };
 
 // The learned classifier: the TorchScript NMP network of Sec. 3.2 on CUDA or the CPU. On the CPU

@@ -24,12 +24,15 @@ class TrackingResultsWriter {
   // twice (two scenes claiming one sample) is a std::runtime_error: the devkit would take either.
   void addSample(const std::string& sample_token, const std::string& scene,
                  const std::vector<Track>& tracks);
+  // Ends the file; a failed write (a full disk) is a std::runtime_error.
   void close();
 
   std::size_t samplesWritten() const { return samples_; }
   std::size_t boxesDropped() const { return dropped_; }
 
  private:
+  bool finish() noexcept;  // ends and closes the file once; false when writing failed
+
   std::string path_;
   std::ofstream out_;
   std::size_t max_boxes_;

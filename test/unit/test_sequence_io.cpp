@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "ogr3mot/sequence_io.h"
 #include "ogr3mot/tracking_results_writer.h"
@@ -99,6 +100,20 @@ TEST(SequenceIo, MissingFileAndBrokenJsonGiveClearErrors) {
   std::ofstream(path) << "{\"format\": 777e38888}";
   EXPECT_THROW(readSequence(path), SequenceFormatError);
   std::remove(path.c_str());
+}
+
+// A full disk (/dev/full: open succeeds, every write fails): close() says so; a writer left
+// unclosed on an error path ends without throwing from its destructor (std::terminate before).
+TEST(TrackingResultsWriter, AFailedWriteIsAnErrorAtCloseAndNeverEscapesTheDestructor) {
+  {
+    TrackingResultsWriter writer("/dev/full");
+    writer.addSample("sample", "scene", {});
+    EXPECT_THROW(writer.close(), std::runtime_error);
+  }
+  {
+    TrackingResultsWriter unclosed("/dev/full");
+    unclosed.addSample("sample", "scene", {});
+  }  // the destructor ends the file: its failure must not terminate the program
 }
 
 TEST(TrackingResultsWriter, WritesEverySampleAndCapsBoxesByScore) {
