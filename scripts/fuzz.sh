@@ -4,15 +4,21 @@
 # and writes one JUnit file per harness (its exec count and covered edges in the case's output)
 # for scripts/summarize_test_results.py. A crash, a sanitizer report, a timeout or an
 # out-of-memory is a failure, its input kept beside the result file.
-# Usage: scripts/fuzz.sh RESULTS_DIR [SECONDS]
+# Usage: scripts/fuzz.sh RESULTS_DIR [SECONDS | --runs N]
 #   without SECONDS (CI): a fixed number of executions per harness from a fixed seed, so a run
-#   is repeatable (about a minute each here); with SECONDS: exploration for that long each.
+#   is repeatable (about a minute each here); with SECONDS: exploration for that long each;
+#   with --runs N: exploration for N executions each (the long run's target: 1e6).
 # Environment: OGR3MOT_FUZZ_BUILD (default /tmp/ogr3mot_fuzz-<uid>), OGR3MOT_JOBS (2).
 set -euo pipefail
 
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 results="${1:?usage: fuzz.sh RESULTS_DIR [SECONDS]}"
 seconds="${2:-}"
+runs_each=""
+if [ "$seconds" = "--runs" ]; then
+  runs_each="${3:?usage: fuzz.sh RESULTS_DIR --runs N}"
+  seconds=""
+fi
 build="${OGR3MOT_FUZZ_BUILD:-/tmp/ogr3mot_fuzz-$(id -u)}"
 jobs="${OGR3MOT_JOBS:-2}"
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
@@ -45,11 +51,14 @@ status=0
 for harness in "${harnesses[@]}"; do
   name="${harness#fuzz_}"
   work="${build}/corpus/${name}"
-  [ -n "$seconds" ] || rm -rf "$work"  # a repeatable run starts from the seed corpus alone
+  [ -n "$seconds" ] || [ -n "$runs_each" ] || rm -rf "$work"  # a repeatable run starts from the seeds alone
   mkdir -p "$work"
   if [ -n "$seconds" ]; then
     budget=(-max_total_time="$seconds")
     what="${seconds} s"
+  elif [ -n "$runs_each" ]; then
+    budget=(-runs="$runs_each")
+    what="${runs_each} executions"
   else
     budget=(-seed=1 -runs="${runs[$harness]}")
     what="${runs[$harness]} executions, seed 1"
