@@ -16,7 +16,7 @@ def test_pinned_versions() -> None:
 
 def test_devkit_tracking_evaluation_imports() -> None:
     from nuscenes.eval.common.config import config_factory
-    from nuscenes.eval.tracking.evaluate import TrackingEval  # noqa: F401
+    from nuscenes.eval.tracking.evaluate import TrackingEval  # noqa: F401 (the import is the test)
 
     config = config_factory("tracking_nips_2019")
     assert set(config.tracking_names) == {
@@ -24,13 +24,13 @@ def test_devkit_tracking_evaluation_imports() -> None:
 
 
 def test_trackeval_imports_with_numpy_1() -> None:
-    import trackeval  # noqa: F401
-    from trackeval.metrics import HOTA, Identity  # noqa: F401
+    import trackeval  # noqa: F401 (the import is the test)
+    from trackeval.metrics import HOTA, Identity  # noqa: F401 (the import is the test)
 
 
 def test_ros_python_and_torch_share_one_interpreter() -> None:
-    import rosbag  # noqa: F401
-    import rospy  # noqa: F401
+    import rosbag  # noqa: F401 (the import is the test)
+    import rospy  # noqa: F401 (the import is the test)
 
     major, minor = (int(part) for part in torch.__version__.split(".")[:2])
     assert (major, minor) >= (1, 13)
