@@ -89,9 +89,10 @@ def main() -> int:
                 worst = max(worst, float((a - b).abs().max()))
     graph_ms = []
     for x in graphs:  # the steady state: every bucket captured
-        grown = padded(x, buckets_for(x))
+        key = buckets_for(x)
+        grown = padded(x, key)
         start = time.perf_counter()
-        real_rows(captured[buckets_for(x)].run(grown), x)
+        real_rows(captured[key].run(grown), x)
         graph_ms.append(1000.0 * (time.perf_counter() - start))
 
     sizes = [statistics.mean(x[k].size(0) for x in graphs) for k in (0, 1, 2, 3)]
