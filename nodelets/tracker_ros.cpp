@@ -49,8 +49,10 @@ TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   config_ = readPipelineConfig(pnh_);
   tracker_ =
       std::make_unique<Tracker>(config_.tracker, makePipelineClassifier(config_, log_), log_);
-  ROS_INFO_NAMED(name_, "%s: classifier %s, fixed frame '%s', T = %zu", name_.c_str(),
-                 config_.classifier.c_str(), fixed_frame_.c_str(), config_.tracker.window_frames);
+  device_in_use_ = tracker_->classifierDevice();
+  ROS_INFO_NAMED(name_, "%s: classifier %s on %s, fixed frame '%s', T = %zu", name_.c_str(),
+                 config_.classifier.c_str(), device_in_use_.c_str(), fixed_frame_.c_str(),
+                 config_.tracker.window_frames);
 
   tuning_ = tracker_->liveTuning();
   weights_digest_ = tracker_->classifierWeightsDigest();
@@ -318,6 +320,7 @@ void TrackerRos::onTrackerError(const std::string& what) {
   if (fall_back) {
     classifier_fallback_ = true;
     weights_digest_ = tracker_->classifierWeightsDigest();
+    device_in_use_ = tracker_->classifierDevice();
     ROS_ERROR_NAMED(name_,
                     "%s: classifier '%s' failed %d frames in a row: the heuristic "
                     "classifier runs from now on",
@@ -439,6 +442,7 @@ void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("model weights (sha256)",
              weights_digest_.empty() ? std::string("none") : weights_digest_);
   status.add("device", config_.device);
+  status.add("device in use", device_in_use_);
   if (!last_error_.empty()) status.add("last error", last_error_);
   for (std::size_t r = 0; r < kNumRejectReasons; ++r) {
     const auto reason = static_cast<RejectReason>(r);

@@ -123,6 +123,7 @@ class TrackerRos {
   std::string last_error_;            // what the last failed frame threw ("" after a good frame)
   bool classifier_fallback_ = false;  // the configured classifier failed: heuristic running
   std::string weights_digest_;        // of the running classifier ("" : none)
+  std::string device_in_use_;         // of the running classifier ("cpu" after a cuda fallback)
 
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;

@@ -217,7 +217,7 @@ NmpClassifier::NmpClassifier(const std::string& model_path, ComputeDevice device
     throw ModelLoadError("model '" + model_path + "' fails on an empty graph: " + error.what());
   }
   log.log(LogLevel::kInfo, "loaded NMP model " + model_path + " (L = " +
-                               std::to_string(info_.iterations) + ") on " + deviceDescription());
+                               std::to_string(info_.iterations) + ") on " + computeDevice());
 }
 
 NmpClassifier::~NmpClassifier() = default;
@@ -226,7 +226,7 @@ bool NmpClassifier::onCuda() const {
   return runtime_->model.onCuda();
 }
 
-std::string NmpClassifier::deviceDescription() const {
+std::string NmpClassifier::computeDevice() const {
   return runtime_->model.deviceDescription();
 }
 

@@ -143,6 +143,7 @@ PYBIND11_MODULE(ogr3mot_py, m) {
            }),
            py::arg("model"), py::arg("device") = "cpu", py::arg("window_frames") = 3,
            py::arg("use_velocity") = true)
+      .def_property_readonly("compute_device", &NmpClassifier::computeDevice)
       .def("classify", [](NmpClassifier& classifier, const py::dict& graph) {
         const TrackingGraph g = graphFromDict(graph);
         const GraphScores scores = classifier.classify(g);

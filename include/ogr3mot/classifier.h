@@ -16,6 +16,9 @@ class Classifier {
   // What a report names the classifier's parameters by: the SHA-256 of a learned model's
   // weights (hex), "" for the parameter-free classifiers.
   virtual std::string weightsDigest() const { return {}; }
+  // Where it runs: "cpu", or "cuda:0 (<GPU name>)" for a model on the GPU (a config asking for
+  // cuda on a machine without one gets "cpu": the fallback is visible here).
+  virtual std::string computeDevice() const { return "cpu"; }
 
   GraphScores classify(const TrackingGraph& graph) {
     GraphScores scores;

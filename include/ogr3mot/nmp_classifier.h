@@ -42,8 +42,7 @@ class NmpClassifier : public Classifier {
 
   const NmpModelInfo& info() const { return info_; }
   bool onCuda() const;
-  // "cpu" or "cuda:0 (<GPU name>)", for logs and diagnostics.
-  std::string deviceDescription() const;
+  std::string computeDevice() const override;
   std::string weightsDigest() const override { return info_.weights_sha256; }
 
  private:

@@ -93,6 +93,8 @@ class Tracker {
   void replaceClassifier(std::unique_ptr<Classifier> classifier);
   // The running classifier's weights digest (Classifier::weightsDigest; "" for parameter-free).
   std::string classifierWeightsDigest() const { return classifier_->weightsDigest(); }
+  // Where the running classifier runs (Classifier::computeDevice).
+  std::string classifierDevice() const { return classifier_->computeDevice(); }
 
   LiveTuning liveTuning() const;
   // Throws std::invalid_argument (naming the value) for a value outside its range.

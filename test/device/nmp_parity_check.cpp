@@ -100,13 +100,13 @@ int main(int argc, char** argv) {
           worst = std::max(worst, maxDifference(got, expected[g]));
         }
       }
-      std::cout << "C++ NmpClassifier on " << classifier.deviceDescription() << " vs Python on "
+      std::cout << "C++ NmpClassifier on " << classifier.computeDevice() << " vs Python on "
                 << reference << ": max |diff| = " << worst << " over " << graphs.size()
                 << " graphs\n";
       if (reference == (cuda ? std::string("cuda") : std::string("cpu"))) ok = ok && worst <= 1e-5;
     }
     medianMs(classifier, graphs);  // warm-up pass
-    std::cout << "C++ NmpClassifier on " << classifier.deviceDescription() << ": median "
+    std::cout << "C++ NmpClassifier on " << classifier.computeDevice() << ": median "
               << medianMs(classifier, graphs) << " ms per graph (copy in, forward, scores back)\n";
     if (device == ogr3mot::ComputeDevice::kCuda) ok = ok && cuda;
   }

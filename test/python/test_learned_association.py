@@ -83,6 +83,10 @@ def test_training_lowers_the_loss_and_the_export_runs_identically_in_cpp(scenes,
     sidecar = json.loads(path.with_suffix(".json").read_text())
     assert sidecar["iterations"] == 2 and sidecar["history"] == log.history
     cpp = py.NmpClassifier(str(path), "cpu", 3, True)
+    assert cpp.compute_device == "cpu"
+    # Asking for the GPU without one runs on the CPU, and says so.
+    on_gpu = py.NmpClassifier(str(path), "cuda", 3, True).compute_device
+    assert on_gpu.startswith("cuda:0 (") if torch.cuda.is_available() else on_gpu == "cpu"
     for g in graphs[5:9]:
         with torch.no_grad():
             expected = [x.numpy() for x in model(*graph_tensors(g))]
