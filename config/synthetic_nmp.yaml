@@ -1,7 +1,9 @@
-# The shipped default model (models/synthetic.pt; 2 Hz, 7 classes, detector velocities; trained on
-# generated data only). Its node threshold was chosen on synthetic_val (docs/benchmarks.md, an
-# earlier session); the two tracking rules below on synthetic_train ("Tracking rules at 2 Hz").
-# The default of the demo, the bags and any nuScenes-format input.
+# The shipped default model (models/synthetic.pt; 2 Hz, 7 classes; trained on generated scenes
+# whose detector is drawn per scene from a range, with and without velocities). Its node threshold
+# was checked on a separate randomised selection set (docs/benchmarks.md, "A default model trained
+# on randomised detectors"); the two tracking rules below were chosen on synthetic_train
+# ("Tracking rules at 2 Hz"). The default of tracker.launch, the demo, the bags and any
+# nuScenes-format input.
 extends: tracker_synthetic.yaml
 
 classifier: nmp
