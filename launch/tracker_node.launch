@@ -10,7 +10,10 @@
   <arg name="tf_queue_size" default="5" doc="detections waiting for transforms; the oldest is dropped and counted beyond"/>
   <arg name="deadline" default="0.1" doc="s, end-to-end latency budget reported by the diagnostics"/>
   <arg name="input_timeout" default="1.0" doc="s (wall time) without detections after the first before the diagnostics warn"/>
-  <arg name="config" default="$(find ogr3mot)/config/tracker.yaml" doc="pipeline YAML (docs/parameters.md)"/>
+  <!-- The default: the shipped learned model (2 Hz rules, cuda with a CPU fallback), ahead of the
+       heuristic on every held-out detector profile (docs/benchmarks.md). The heuristic with the
+       paper's rules: config:=$(find ogr3mot)/config/tracker.yaml. -->
+  <arg name="config" default="$(find ogr3mot)/config/synthetic_nmp.yaml" doc="pipeline YAML (docs/parameters.md)"/>
   <!-- Empty: the config's own value. Given: it overrides the config's key of the same name. -->
   <arg name="classifier" default="" doc="heuristic | nmp (default: the config's 'classifier')"/>
   <arg name="model" default="" doc="TorchScript model for nmp (default: the config's 'model_path')"/>

@@ -113,6 +113,7 @@ add_rostest(ros/cli_equality.test DEPENDENCIES ogr3mot_nodelets ogr3mot_track)
 add_rostest(ros/cli_equality_nmp.test DEPENDENCIES ogr3mot_nodelets ogr3mot_track)
 # tracker.launch takes the classifier and model from the config unless an argument overrides them.
 add_rostest(ros/launch_config.test DEPENDENCIES ogr3mot_nodelets)
+add_rostest(ros/launch_default.test DEPENDENCIES ogr3mot_nodelets)
 # Simulated time (/use_sim_time, /clock): tracked under the frames' stamps, timed on the ROS clock.
 add_rostest(ros/sim_time.test DEPENDENCIES ogr3mot_nodelets)
 # The plain node's start-up failures end it with status 1 and the reason.

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""rostest node: reads the tracker's diagnostics and checks the classifier and model it runs."""
+"""rostest node: reads the tracker's diagnostics and checks the classifier, model and device it runs."""
 import time
 import unittest
 
@@ -23,6 +23,15 @@ class LaunchConfig(unittest.TestCase):
             time.sleep(0.2)
         self.assertEqual(values.get("classifier"), rospy.get_param("~classifier"), values)
         self.assertTrue(values.get("model path", "").endswith(rospy.get_param("~model_suffix")), values)
+        if rospy.get_param("~check_device_in_use", False):
+            # Debian ships one torch build for Python and C++; without CUDA a cuda config runs on the CPU.
+            import torch
+
+            device = values.get("device in use", "")
+            if torch.cuda.is_available():
+                self.assertTrue(device.startswith("cuda:0 ("), values)
+            else:
+                self.assertEqual(device, "cpu", values)
 
 
 if __name__ == "__main__":
