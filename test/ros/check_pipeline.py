@@ -6,6 +6,7 @@ import sys
 import time
 
 import rospy
+from diagnostic_msgs.msg import DiagnosticArray
 from ogr3mot.msg import Detection3D, Detection3DArray, Track3DArray
 
 
@@ -14,8 +15,14 @@ def main() -> int:
     answers = []
     rospy.Subscriber("tracks", Track3DArray, answers.append)
     publisher = rospy.Publisher("detections", Detection3DArray, queue_size=10)
-    deadline = time.time() + 30.0
-    while publisher.get_num_connections() == 0 and time.time() < deadline:
+    # The tracker reports its first diagnostics a second after it subscribed. A connection alone
+    # does not say the tracker listens: the marker nodelet in the same manager shares it, and the
+    # tracker subscribes only once its model is loaded.
+    ready = []
+    rospy.Subscriber("/diagnostics", DiagnosticArray,
+                     lambda m: ready.extend(s for s in m.status if s.name.endswith(": tracker")))
+    deadline = time.time() + 60.0
+    while not (ready and publisher.get_num_connections()) and time.time() < deadline:
         time.sleep(0.1)
     start = rospy.Time.now()
     for k in range(4):
