@@ -200,6 +200,8 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   Section budget = root.child("budget");
   budget.readInRange<std::size_t>("max_detections_per_class",
                                   tracker.budget.max_detections_per_class, 1, 10000);
+  budget.readInRange<std::size_t>("max_detections_per_frame",
+                                  tracker.budget.max_detections_per_frame, 1, 100000);
   budget.readInRange<std::size_t>("max_edges_per_node", tracker.graph.max_edges_per_node, 1, 1024);
   budget.finish();
 

@@ -9,15 +9,18 @@
 namespace ogr3mot {
 
 // The per-frame work budget (docs/reliability.md): a frame never brings more than this many
-// detections of one class into the graph. Its default cuts nothing on KITTI, the synthetic
-// sets or nuScenes-scale input; a dense burst (a clutter storm, a broken detector) keeps its
-// best-scored detections instead of taking the tracker down.
+// detections of one class, nor of all classes, into the graph. Its defaults cut nothing on
+// KITTI, the synthetic sets or nuScenes-scale input (at most 250 per frame); a dense burst (a
+// clutter storm, a broken detector) keeps its best-scored detections instead of taking the
+// tracker down. The class cap is below the frame cap so that a storm of one class leaves room
+// for the others.
 struct FrameBudgetConfig {
   std::size_t max_detections_per_class = 500;
+  std::size_t max_detections_per_frame = 1000;
 };
 
-// Drops, per class, the lowest-scored detections beyond the budget (counted: over_budget). The
-// kept detections stay in their input order.
+// Drops the lowest-scored detections beyond either cap (counted: over_budget). The kept
+// detections stay in their input order.
 class FrameBudget {
  public:
   explicit FrameBudget(FrameBudgetConfig config = {}) : config_(config) {}

@@ -117,3 +117,20 @@ TEST(FrameBudget, DropsTheLowestScoresOfAClassBeyondItsBudgetAndKeepsTheOrder) {
   EXPECT_EQ(counter.count(RejectReason::kOverBudget), 2u);
   EXPECT_EQ(budget.apply(detections, counter), 0u);
 }
+
+TEST(FrameBudget, DropsTheLowestScoresOfAllClassesBeyondTheFrameBudget) {
+  std::vector<Detection> detections;
+  for (int k = 0; k < 6; ++k) {
+    Detection d = validCar();
+    d.object_class = k % 2 == 0 ? ogr3mot::ObjectClass::kCar : ogr3mot::ObjectClass::kPedestrian;
+    d.score = 0.1 * (k + 1);  // 0.1 ... 0.6, classes alternating
+    detections.push_back(d);
+  }
+  RejectionCounter counter;
+  ogr3mot::FrameBudget budget(ogr3mot::FrameBudgetConfig{4, 3});
+  EXPECT_EQ(budget.apply(detections, counter), 3u);  // both classes lose their weakest
+  ASSERT_EQ(detections.size(), 3u);
+  EXPECT_NEAR(detections[0].score, 0.4, 1e-12);  // input order kept
+  EXPECT_NEAR(detections[2].score, 0.6, 1e-12);
+  EXPECT_EQ(counter.count(RejectReason::kOverBudget), 3u);
+}
