@@ -91,12 +91,19 @@ if(OGR3MOT_WITH_JSK)
     jsk_recognition_msgs ogr3mot_jsk_adapters)
 endif()
 
-add_rostest_gtest(test_tracker_pipeline_ros ros/tracker_pipeline.test ros/test_tracker_pipeline.cpp)
-target_link_libraries(test_tracker_pipeline_ros ${catkin_LIBRARIES})
-add_dependencies(test_tracker_pipeline_ros ${PROJECT_NAME}_generate_messages_cpp ogr3mot_nodelets
-                 ogr3mot_test_fixtures)
-target_compile_definitions(test_tracker_pipeline_ros PRIVATE
-  OGR3MOT_THROWING_MODEL="${THROWING_MODEL}" OGR3MOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(OGR3MOT_WITH_TORCH)  # its fault case runs a TorchScript model
+  add_rostest_gtest(test_tracker_pipeline_ros ros/tracker_pipeline.test ros/test_tracker_pipeline.cpp)
+  target_link_libraries(test_tracker_pipeline_ros ${catkin_LIBRARIES})
+  add_dependencies(test_tracker_pipeline_ros ${PROJECT_NAME}_generate_messages_cpp ogr3mot_nodelets
+                   ogr3mot_test_fixtures)
+  target_compile_definitions(test_tracker_pipeline_ros PRIVATE
+    OGR3MOT_THROWING_MODEL="${THROWING_MODEL}" OGR3MOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+# Callbacks, reset, reconfigure and unload from several threads (under TSan: scripts/tsan.sh).
+add_rostest_gtest(test_tracker_threads_ros ros/tracker_threads.test ros/test_tracker_threads.cpp)
+target_link_libraries(test_tracker_threads_ros ${catkin_LIBRARIES})
+add_dependencies(test_tracker_threads_ros ${PROJECT_NAME}_generate_messages_cpp ogr3mot_nodelets)
 
 # The shipped regression bag through the whole nodelet pipeline (heuristic and learned classifier).
 add_rostest(ros/bag_regression_heuristic.test DEPENDENCIES ogr3mot_nodelets)
