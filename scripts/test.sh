@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds ogr3mot in a catkin workspace outside the source tree and runs ALL tests: GoogleTest unit
 # tests, rostests (through catkin's run_tests), pytest, lint, the sanitizer step (a plain-CMake
-# build without ROS) and a fuzzing smoke run. Ends with one summary line:
+# build without ROS), the ThreadSanitizer step (the tracker nodelet) and a fuzzing smoke run.
+# Ends with one summary line:
 #   ogr3mot tests: N passed, M failed
 # and exits non-zero if anything failed or did not run.
 # Usage: scripts/test.sh            (set-up is scripts/setup.sh; README runs both)
@@ -51,6 +52,11 @@ sanitize_start=$(date +%s)
 "${repo_root}/scripts/sanitize.sh" "${results_dir}/ogr3mot" || log "sanitizer step failed"
 log "sanitizer step took $(($(date +%s) - sanitize_start)) s"
 
+log "the tracker nodelet driven from several threads under ThreadSanitizer (scripts/tsan.sh)"
+tsan_start=$(date +%s)
+"${repo_root}/scripts/tsan.sh" "${results_dir}/ogr3mot" || log "ThreadSanitizer step failed"
+log "ThreadSanitizer step took $(($(date +%s) - tsan_start)) s"
+
 log "fuzzing the sequence reader, config loader and tracker step, a fixed seed and count each (scripts/fuzz.sh)"
 fuzz_start=$(date +%s)
 "${repo_root}/scripts/fuzz.sh" "${results_dir}/ogr3mot" || log "fuzz step failed"
@@ -61,7 +67,8 @@ expected=(--expect pytest --expect rostest-test_ros_detection_filter --expect ro
   --expect rostest-test_ros_launch_config --expect rosunit-launch_config
   --expect rostest-test_ros_soak --expect rosunit-soak
   --expect rostest-test_ros_node_exit --expect rosunit-node_exit
-  --expect rostest-test_ros_sim_time --expect rosunit-sim_time)
+  --expect rostest-test_ros_sim_time --expect rosunit-sim_time
+  --expect rostest-test_ros_tracker_threads --expect rosunit-tracker_threads --expect tsan-rosunit-tracker_threads)
 for variant in nmp heuristic; do
   expected+=(--expect "rostest-test_ros_bag_regression_${variant}" --expect "rosunit-bag_regression_${variant}")
 done

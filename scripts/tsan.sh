@@ -38,14 +38,19 @@ set -u
 # Suppressions: only frames outside ogr3mot (test/sanitizers/tsan.supp says why for each).
 reports="${workspace}/tsan-report"
 rm -rf "${workspace}/build/test_results" "${reports}".*
-export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:log_path=${reports}:suppressions=${repo_root}/test/sanitizers/tsan.supp"
+export TSAN_OPTIONS="halt_on_error=${OGR3MOT_TSAN_HALT:-1}:second_deadlock_stack=1:ignore_noninstrumented_modules=1:log_path=${reports}:suppressions=${repo_root}/test/sanitizers/tsan.supp"
 catkin_make -j1 run_tests_ogr3mot_rostest_test_ros_tracker_threads.test >"${workspace}/run.log" 2>&1 || true
 unset TSAN_OPTIONS
 mkdir -p "$results"
 found=0
 for file in "${workspace}"/build/test_results/ogr3mot/*tracker_threads*.xml; do
   [ -f "$file" ] || continue
-  cp "$file" "${results}/tsan-$(basename "$file")"
+  name="$(basename "$file")"
+  # rostest's wrapper file keeps its prefix (it counts only when it failed).
+  case "$name" in
+    rostest-*) cp "$file" "${results}/rostest-tsan-${name#rostest-}" ;;
+    *) cp "$file" "${results}/tsan-${name}" ;;
+  esac
   found=1
 done
 [ "$found" -eq 1 ] || log "no result file (see ${workspace}/run.log)"
