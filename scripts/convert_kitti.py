@@ -2,8 +2,8 @@
 """Converts KITTI tracking (label_02/, pointrcnn_det/) into ogr3mot sequence files plus the same
 ground truth as a nuScenes-schema dataset that the official devkit evaluates.
 
-Example (the documented AB3DMOT split of ../shared/data/kitti_tracking):
-  scripts/convert_kitti.py --root ../shared/data/kitti_tracking --out data/kitti \\
+Example (the documented AB3DMOT split; KITTI_ROOT holds label_02/ and pointrcnn_det/):
+  scripts/convert_kitti.py --root $KITTI_ROOT --out data/kitti \\
       --split kitti_train --split kitti_val
 writes data/kitti/sequences/<seq>.json and data/kitti/nuscenes/v1.0-kitti/*.json (+ splits.json)."""
 from __future__ import annotations
