@@ -16,3 +16,8 @@ updater:
   # 2 Hz = 1.5 s). synthetic_train: AMOTA 0.758 -> 0.889, ID switches 86 -> 30.
   birth_threshold: 0.5
   max_time_since_update: 3.0
+  # Tracks are ranked (AMOTA) by the mean node probability of their matched detections, not by
+  # their mean detector score (chosen on two selection sets: docs/benchmarks.md, "Track score and
+  # births of the default model"; births at 0.4 scored higher there but report hundreds of false
+  # tracks to a consumer that takes every track: the regression bag's MOTA fell to 0.075).
+  track_score: classifier
