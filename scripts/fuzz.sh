@@ -8,7 +8,8 @@
 #   without SECONDS (CI): a fixed number of executions per harness from a fixed seed, so a run
 #   is repeatable (about a minute each here); with SECONDS: exploration for that long each;
 #   with --runs N: exploration for N executions each (the long run's target: 1e6).
-# Environment: OGR3MOT_FUZZ_BUILD (default /tmp/ogr3mot_fuzz-<uid>), OGR3MOT_JOBS (2).
+# Environment: OGR3MOT_FUZZ_BUILD (default /tmp/ogr3mot_fuzz-<uid>), OGR3MOT_JOBS (2),
+#              OGR3MOT_FUZZ_ONLY (harness names, default all three).
 set -euo pipefail
 
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -30,7 +31,8 @@ source "${repo_root}/scripts/cmake_build_dir.sh"
 # must use one allocator).
 flags="-g -fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow -fno-sanitize-recover=all"
 flags+=" -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
-harnesses=(fuzz_sequence_reader fuzz_config_loader fuzz_tracker_step)
+# OGR3MOT_FUZZ_ONLY (e.g. "fuzz_tracker_step"): run only these harnesses (a long run of one).
+read -r -a harnesses <<<"${OGR3MOT_FUZZ_ONLY:-fuzz_sequence_reader fuzz_config_loader fuzz_tracker_step}"
 declare -A runs=([fuzz_sequence_reader]=200000 [fuzz_config_loader]=50000 [fuzz_tracker_step]=20000)
 start=$(date +%s)
 prepare_cmake_build_dir "$build" "$repo_root"
