@@ -1,10 +1,13 @@
 #pragma once
 
-// What the C++ rostests share: polling with a timeout and a main that spins while tests run.
+// What the C++ rostests share: polling with a timeout, a main that spins while tests run, and
+// a car detection message.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
 #include <functional>
+
+#include "../../nodelets/messages.h"
 
 namespace ogr3mot::test {
 
@@ -15,6 +18,21 @@ inline bool waitFor(const std::function<bool()>& condition, double timeout_s) {
     ::ros::WallDuration(0.01).sleep();
   }
   return condition();
+}
+
+// A car (4.5 x 1.9 x 1.6 m, heading along x) at (x, y) of the message's frame.
+inline ogr3mot::Detection3D car(double x, double y, double score = 0.9) {
+  ogr3mot::Detection3D d;
+  d.pose.position.x = x;
+  d.pose.position.y = y;
+  d.pose.position.z = 0.8;
+  d.pose.orientation.w = 1.0;
+  d.size.x = 4.5;
+  d.size.y = 1.9;
+  d.size.z = 1.6;
+  d.label = "car";
+  d.score = static_cast<float>(score);
+  return d;
 }
 
 inline int runRosTests(int argc, char** argv, const char* node_name, int spinner_threads) {

@@ -26,6 +26,7 @@
 
 namespace {
 
+using ogr3mot::test::car;
 using ogr3mot::test::waitFor;
 
 template <typename M>
@@ -48,20 +49,6 @@ class Inbox {
   std::mutex mutex_;
   std::vector<typename M::ConstPtr> messages_;
 };
-
-ogr3mot::Detection3D car(double x, double y, double score = 0.9) {
-  ogr3mot::Detection3D d;
-  d.pose.position.x = x;
-  d.pose.position.y = y;
-  d.pose.position.z = 0.8;
-  d.pose.orientation.w = 1.0;
-  d.size.x = 4.5;
-  d.size.y = 1.9;
-  d.size.z = 1.6;
-  d.label = "car";
-  d.score = static_cast<float>(score);
-  return d;
-}
 
 class Pipeline : public ::testing::Test {
  protected:

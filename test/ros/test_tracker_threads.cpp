@@ -21,6 +21,7 @@
 
 namespace {
 
+using ogr3mot::test::car;
 using ogr3mot::test::Received;
 using ogr3mot::test::waitFor;
 
@@ -30,18 +31,8 @@ ogr3mot::Detection3DArray::Ptr frame(int k) {
   auto message = boost::make_shared<ogr3mot::Detection3DArray>();
   message->header.stamp = ros::Time::now();
   message->header.frame_id = "odom";  // the fixed frame: no transform needed
-  for (int i = 0; i < 5; ++i) {
-    ogr3mot::Detection3D d;
-    d.pose.position.x = 10.0 * i + 0.5 * (k % 20);  // five cars driving along x
-    d.pose.position.y = 3.0 * i;
-    d.pose.position.z = 0.8;
-    d.pose.orientation.w = 1.0;
-    d.size.x = 4.5;
-    d.size.y = 1.9;
-    d.size.z = 1.6;
-    d.label = "car";
-    d.score = 0.9F;
-    message->detections.push_back(d);
+  for (int i = 0; i < 5; ++i) {       // five cars driving along x
+    message->detections.push_back(car(10.0 * i + 0.5 * (k % 20), 3.0 * i));
   }
   return message;
 }
