@@ -424,6 +424,7 @@ void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
              received_ > 0 ? (now - last_arrival_).toSec() : 0.0);
   status.add("invalid classifier scores (set to 0)", tracker_counters_.invalid_scores);
   status.add("edges over budget", tracker_counters_.edges_over_budget);
+  status.add("births over budget", tracker_counters_.births_over_budget);
   if (!output_frame_.empty())
     status.add("local_tracks not published (no transform)", local_tracks_failed_);
   status.add("node threshold", tuning_.node_threshold);

@@ -143,6 +143,7 @@ void printTiming(const std::vector<SceneResult>& results, double wall_s, const O
   StageTimes total;
   std::uint64_t rejected = 0;
   std::uint64_t without_velocity = 0;
+  std::uint64_t births_refused = 0;
   for (const SceneResult& r : results) {
     total.graph_build += r.times.graph_build;
     total.classify += r.times.classify;
@@ -154,6 +155,7 @@ void printTiming(const std::vector<SceneResult>& results, double wall_s, const O
     total.track_edges += r.times.track_edges;
     rejected += r.counters.detections.total();
     without_velocity += r.counters.detections_without_velocity;
+    births_refused += r.counters.births_over_budget;
   }
   const double frames = std::max<double>(1.0, static_cast<double>(total.frames));
   const auto ms = [&](double seconds) { return 1000.0 * seconds / frames; };
@@ -172,7 +174,7 @@ void printTiming(const std::vector<SceneResult>& results, double wall_s, const O
             << per_frame(total.track_edges) << " track edges\n"
             << std::setprecision(3) << "wall time " << wall_s << " s, detections rejected "
             << rejected << ", detections without velocity (config uses velocity) "
-            << without_velocity << "\n";
+            << without_velocity << ", births over budget " << births_refused << "\n";
   if (!options.timing.empty()) {
     const nlohmann::json timing = {
         {"frames", total.frames},
@@ -187,6 +189,7 @@ void printTiming(const std::vector<SceneResult>& results, double wall_s, const O
         {"track_edges_per_frame", per_frame(total.track_edges)},
         {"wall_s", wall_s},
         {"rejected_detections", rejected},
+        {"births_over_budget", births_refused},
     };
     std::ofstream out(options.timing);
     out << timing.dump(2) << '\n';

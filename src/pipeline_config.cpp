@@ -203,6 +203,7 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   budget.readInRange<std::size_t>("max_detections_per_frame",
                                   tracker.budget.max_detections_per_frame, 1, 100000);
   budget.readInRange<std::size_t>("max_edges_per_node", tracker.graph.max_edges_per_node, 1, 1024);
+  budget.readInRange<std::size_t>("max_tracks", tracker.updater.max_tracks, 1, 100000);
   budget.finish();
 
   Section graph = root.child("graph");

@@ -61,6 +61,7 @@ void TrackUpdater::apply(const TrackingGraph& graph, const GraphScores& scores,
   }
   last_terminated_ = 0;
   last_initialised_ = 0;
+  last_refused_births_ = 0;
   if (window.empty()) return;
   assignDetections(graph, scores, window);
   initialiseTracks(graph, scores, window);
@@ -334,6 +335,10 @@ double TrackUpdater::trackScore(double detection_mean, double classifier_mean) c
 void TrackUpdater::addTrack(const FrameWindow& window, const DetectionRef& newest_ref,
                             const DetectionRef* earlier_ref, float classifier_score_sum,
                             double earlier_time, double now, std::uint32_t id) {
+  if (records_.size() >= config_.max_tracks) {
+    ++last_refused_births_;
+    return;
+  }
   const Detection& newest = window.detection(newest_ref.frame_sequence, newest_ref.index);
   const Detection* earlier =
       earlier_ref ? &window.detection(earlier_ref->frame_sequence, earlier_ref->index) : nullptr;

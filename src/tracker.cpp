@@ -4,6 +4,7 @@
 #include <chrono>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 namespace ogr3mot {
 
@@ -87,6 +88,17 @@ void Tracker::countDetectionsWithoutVelocity() {
   counters_.detections_without_velocity += missing;
 }
 
+void Tracker::countRefusedBirths() {
+  const std::size_t refused = updater_.lastRefusedBirths();
+  if (refused > 0 && counters_.births_over_budget == 0) {
+    log_.log(LogLevel::kWarn, "the tracker holds budget.max_tracks (" +
+                                  std::to_string(config_.updater.max_tracks) +
+                                  ") live tracks: new births are refused until tracks end (counted "
+                                  "as births over budget); every track already held goes on");
+  }
+  counters_.births_over_budget += refused;
+}
+
 FrameOutcome Tracker::step(const Frame& frame) {
   FrameOutcome outcome = FrameOutcome::kTracked;
   if (has_last_ && frame.timestamp <= last_timestamp_) {
@@ -140,6 +152,7 @@ FrameOutcome Tracker::step(const Frame& frame) {
 
   const Clock::time_point update_start = Clock::now();
   updater_.apply(graph_, scores_, window_);
+  countRefusedBirths();
   output_.clear();
   for (std::size_t i = 0; i < updater_.tracks().size(); ++i) {
     const double since_update = frame.timestamp - updater_.tracks()[i].last_update_time;

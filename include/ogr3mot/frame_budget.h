@@ -15,8 +15,8 @@ namespace ogr3mot {
 // tracker down. The class cap is below the frame cap so that a storm of one class leaves room
 // for the others.
 struct FrameBudgetConfig {
-  std::size_t max_detections_per_class = 500;
-  std::size_t max_detections_per_frame = 1000;
+  std::size_t max_detections_per_class = 250;
+  std::size_t max_detections_per_frame = 500;
 };
 
 // Drops the lowest-scored detections beyond either cap (counted: over_budget). The kept

@@ -42,6 +42,10 @@ struct TrackUpdaterConfig {
   // Our option (not in the paper): a free active newest detection whose probability is above
   // this starts a track at once instead of a preliminary one; 1 = never (the two-step rule).
   float birth_threshold = 1.0F;
+  // The per-frame budget's bound on live tracks (budget.max_tracks; docs/reliability.md): a birth
+  // beyond it is refused and counted, so a clutter storm cannot grow the graph without bound
+  // while every track already held keeps running.
+  std::size_t max_tracks = 500;
   // Our option (not in the paper): also report each preliminary detection (the first frame of a
   // would-be track) under the id its track takes if the next step confirms it; an unconfirmed
   // one's id is never used again.
@@ -82,6 +86,7 @@ class TrackUpdater {
   const std::vector<TrackAssignment>& lastAssignments() const { return assignments_; }
   std::size_t lastTerminated() const { return last_terminated_; }
   std::size_t lastInitialised() const { return last_initialised_; }
+  std::size_t lastRefusedBirths() const { return last_refused_births_; }  // over max_tracks
 
   // Snapshot of a track for output. tracking_score = the mean of config's track_score over its
   // matched detections, scaled down linearly with the time since its last update (1 when updated
@@ -141,6 +146,7 @@ class TrackUpdater {
   std::vector<std::pair<std::int64_t, int>> mpn_votes_;  // MPN: (newest node, edges)
   std::size_t last_terminated_ = 0;
   std::size_t last_initialised_ = 0;
+  std::size_t last_refused_births_ = 0;
 };
 
 }  // namespace ogr3mot

@@ -55,6 +55,7 @@ struct TrackerCounters {
   std::uint64_t resets = 0;
   std::uint64_t invalid_scores = 0;     // classifier outputs that were not probabilities (set to 0)
   std::uint64_t edges_over_budget = 0;  // edges cut by graph.max_edges_per_node
+  std::uint64_t births_over_budget = 0;  // births refused at budget.max_tracks live tracks
   // Detections without velocity while graph.use_velocity is on (a model trained with detector
   // velocities): tracked, with zero velocity features.
   std::uint64_t detections_without_velocity = 0;
@@ -109,6 +110,7 @@ class Tracker {
 
  private:
   void countDetectionsWithoutVelocity();
+  void countRefusedBirths();
 
   TrackerConfig config_;
   std::unique_ptr<Classifier> classifier_;

@@ -169,6 +169,31 @@ TEST(Tracker, ABirthThresholdBelowOneStartsConfidentDetectionsAtOnce) {
   EXPECT_EQ(tracker.tracks()[0].id, 1u);
 }
 
+// budget.max_tracks: a clutter storm cannot grow the track set without bound; births beyond it
+// are refused, counted and warned about once, and the tracks already held keep being updated.
+TEST(Tracker, BirthsBeyondMaxTracksAreRefusedCountedAndTheHeldTracksGoOn) {
+  TrackerConfig config = config2Hz();
+  config.updater.birth_threshold = 0.9F;
+  config.updater.max_tracks = 2;
+  SilentSink sink;
+  Tracker tracker(config, std::make_unique<OracleClassifier>(), sink);
+  tracker.step(makeFrame(0.0, {car(0.0, 0.0, 1), car(0.0, 20.0, 2)}));
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  EXPECT_EQ(tracker.counters().births_over_budget, 0u);
+  for (int k = 1; k <= 2; ++k) {
+    tracker.step(makeFrame(0.5 * k, {car(1.0 * k, 0.0, 1), car(1.0 * k, 20.0, 2),
+                                     car(0.0, 40.0, 3 + k), car(0.0, 60.0, 5 + k)}));
+  }
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  EXPECT_EQ(tracker.counters().births_over_budget, 4u);  // two refused per frame
+  for (const Track& track : tracker.tracks()) {
+    EXPECT_LE(track.id, 2u);    // the first two, still held
+    EXPECT_EQ(track.hits, 3u);  // and matched in every frame
+  }
+  ASSERT_EQ(sink.warnings.size(), 1u);  // once, not per frame
+  EXPECT_NE(sink.warnings[0].find("budget.max_tracks (2)"), std::string::npos) << sink.warnings[0];
+}
+
 TEST(Tracker, UnconfirmedPreliminariesAndInactiveDetectionsMakeNoTrack) {
   SilentSink sink;
   Tracker tracker(config2Hz(), std::make_unique<OracleClassifier>(), sink);

@@ -11,9 +11,10 @@ validator:                    # implausible detections are rejected (counted: ou
   max_box_size: 50.0          # m, any box dimension
   max_speed: 100.0            # m/s, detector velocity
 budget:                       # per-frame work bound (docs/reliability.md); cuts are counted
-  max_detections_per_class: 500  # beyond it a class's lowest scores go (over_budget)
-  max_detections_per_frame: 1000  # and beyond this, all classes together
+  max_detections_per_class: 250  # beyond it a class's lowest scores go (over_budget)
+  max_detections_per_frame: 500  # and beyond this, all classes together
   max_edges_per_node: 64      # edges of a node to one other frame, the nearest kept
+  max_tracks: 500             # live tracks; a birth beyond is refused (births_over_budget)
 
 classifier: heuristic         # heuristic | oracle (needs ground truth) | nmp
 model_path: ""                # TorchScript model for nmp (relative to this file)
