@@ -3,9 +3,11 @@
 # catkin workspace of its own (no libtorch, no bindings: the test runs the heuristic classifier)
 # and runs that rostest under it: callbacks, ~reset, reconfigure and unload from several threads.
 # Any race report stops the test process (halt_on_error=1), which fails the rostest. Writes the
-# JUnit files for scripts/summarize_test_results.py as tsan-*.xml.
+# JUnit files for scripts/summarize_test_results.py as tsan-*.xml (rostest's wrapper file as
+# rostest-tsan-*.xml), and a failing tsan-reports.xml when any report was written.
 # Usage: scripts/tsan.sh RESULTS_DIR
-# Environment: OGR3MOT_WS_TSAN (workspace, default /tmp/ogr3mot_ws_tsan-<uid>), OGR3MOT_JOBS (2).
+# Environment: OGR3MOT_WS_TSAN (workspace, default /tmp/ogr3mot_ws_tsan-<uid>), OGR3MOT_JOBS (2),
+#              OGR3MOT_TSAN_HALT (1; 0 lets a run go on and collect every report, to diagnose).
 set -euo pipefail
 
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
