@@ -206,6 +206,7 @@ NmpClassifier::NmpClassifier(const std::string& model_path, ComputeDevice device
     throw ModelLoadError("model '" + model_path + "' does not fit this tracker:" + problems.str());
   }
   info_.weights_sha256 = checkWeights(module, model_path, log);
+  runtime_->model.optimiseForInference();
 
   // TorchScript's first runs optimise the graph: warm up at load, not on the first frame. A model
   // whose forward takes other inputs fails here, at load, with the file's name.

@@ -70,6 +70,17 @@ TorchModel::TorchModel(const std::string& path, ComputeDevice requested, LogSink
   if (!device_.is_cuda()) setCpuThreads(cpu_threads);
 }
 
+void TorchModel::optimiseForInference() {
+  if (device_.is_cuda()) return;  // the GPU path is measured on its own (docs/benchmarks.md)
+  try {
+    torch::jit::Module frozen = torch::jit::freeze(module_);
+    module_ = torch::jit::optimize_for_inference(frozen);
+  } catch (const c10::Error& error) {
+    throw ModelLoadError("model file '" + path_ +
+                         "' cannot be optimised for inference: " + error.what_without_backtrace());
+  }
+}
+
 c10::IValue TorchModel::forward(std::vector<c10::IValue> inputs) {
   const torch::NoGradGuard no_grad;
   return module_.forward(std::move(inputs));

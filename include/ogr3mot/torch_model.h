@@ -19,6 +19,11 @@ class TorchModel {
   // BLAS found at run time; both process-wide).
   TorchModel(const std::string& path, ComputeDevice requested, LogSink& log, int cpu_threads = 1);
 
+  // On the CPU: folds the weights into the forward graph as constants, pre-transposed for the
+  // matrix products (torch::jit::freeze + optimize_for_inference; measured 0.8x per small graph).
+  // Call after reading attributes and parameters: the frozen module keeps neither.
+  void optimiseForInference();
+
   // Runs forward() without autograd; inputs must already be on device().
   c10::IValue forward(std::vector<c10::IValue> inputs);
 

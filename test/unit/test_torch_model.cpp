@@ -68,6 +68,27 @@ TEST(TorchModel, ScriptedIndexAddModuleMatchesPythonAndReference) {
   EXPECT_TRUE(torch::all(output[3] == 0).item<bool>());  // an empty segment sums to zero
 }
 
+// Optimised for inference on the CPU, the module folds its weights into the graph (no parameters
+// left to read) and still gives the same numbers, on the real rows and on an empty segment.
+TEST(TorchModel, OptimisedForInferenceGivesTheSameOutput) {
+  RecordingSink sink;
+  TorchModel model(kModelPath, ComputeDevice::kCpu, sink);
+  const nlohmann::json expected = readExpected();
+  const torch::Tensor values = tensorFromRows(expected["values"]);
+  const torch::Tensor segment =
+      torch::tensor(expected["segment"].get<std::vector<int64_t>>(), torch::kLong);
+  const int64_t num_segments = expected["num_segments"].get<int64_t>();
+  const torch::Tensor before = model.forward({values, segment, num_segments}).toTensor();
+  ASSERT_GT(model.module().parameters().size(), 0u);
+
+  model.optimiseForInference();
+  EXPECT_EQ(model.module().parameters().size(), 0u);
+  const torch::Tensor after = model.forward({values, segment, num_segments}).toTensor();
+  ASSERT_EQ(after.sizes(), before.sizes());
+  EXPECT_TRUE(torch::allclose(after, before, 1e-6, 1e-6));
+  EXPECT_TRUE(torch::all(after[3] == 0).item<bool>());
+}
+
 TEST(TorchModel, MissingFileGivesAClearError) {
   RecordingSink sink;
   try {
