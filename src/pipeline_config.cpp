@@ -218,6 +218,7 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   updater.readInRange("node_threshold", tracker.updater.node_threshold, low, high);
   updater.readInRange("edge_threshold", tracker.updater.edge_threshold, low, high);
   updater.readInRange("birth_threshold", tracker.updater.birth_threshold, 0.0F, 1.0F);
+  updater.readInRange("confirm_threshold", tracker.updater.confirm_threshold, 0.0F, 1.0F);
   updater.read("output_preliminary", tracker.updater.output_preliminary);
   updater.readInRange("max_time_since_update", tracker.updater.max_time_since_update,
                       kMaxTimeSinceUpdateRange.low, kMaxTimeSinceUpdateRange.high);

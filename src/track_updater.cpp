@@ -146,6 +146,7 @@ void TrackUpdater::updateTrack(std::size_t track, const Detection& detection,
   bank_.update(track, detection);
   TrackRecord& record = records_[track];
   ++record.hits;
+  record.tentative = false;
   record.last_update_time = now;
   record.detection_score_sum += detection.score;
   record.classifier_score_sum += classifier_score;
@@ -355,6 +356,7 @@ void TrackUpdater::addTrack(const FrameWindow& window, const DetectionRef& newes
   record.birth_time = earlier_time;
   record.last_update_time = now;
   record.hits = earlier ? 2 : 1;
+  record.tentative = !earlier && classifier_score_sum < config_.confirm_threshold;
   record.detection_score_sum = (earlier ? earlier->score : 0.0) + newest.score;
   record.classifier_score_sum = classifier_score_sum;
   record.matched = {newest_ref};

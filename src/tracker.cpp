@@ -155,7 +155,9 @@ FrameOutcome Tracker::step(const Frame& frame) {
   countRefusedBirths();
   output_.clear();
   for (std::size_t i = 0; i < updater_.tracks().size(); ++i) {
-    const double since_update = frame.timestamp - updater_.tracks()[i].last_update_time;
+    const TrackRecord& record = updater_.tracks()[i];
+    if (record.tentative) continue;
+    const double since_update = frame.timestamp - record.last_update_time;
     if (since_update < kUpdatedEpsilon || config_.output_coasting_tracks) {
       output_.push_back(updater_.snapshot(i, frame.timestamp));
     }

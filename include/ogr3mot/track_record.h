@@ -24,6 +24,8 @@ struct TrackRecord {
   double birth_time = 0.0;
   double last_update_time = 0.0;
   std::uint32_t hits = 0;
+  // Born from one detection below the updater's confirm_threshold: tracked, not yet reported.
+  bool tentative = false;
   double detection_score_sum = 0.0;   // sum of matched detection scores (tracking_score)
   double classifier_score_sum = 0.0;  // sum of the classifier's node probabilities of them
   // Posterior boxes at earlier frames still in the window, oldest first (at most T-1).

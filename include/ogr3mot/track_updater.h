@@ -42,6 +42,11 @@ struct TrackUpdaterConfig {
   // Our option (not in the paper): a free active newest detection whose probability is above
   // this starts a track at once instead of a preliminary one; 1 = never (the two-step rule).
   float birth_threshold = 1.0F;
+  // Our option (not in the paper): a single-detection birth whose probability is below this is
+  // tentative (tracked and matched as any track, reported only once a second detection joins
+  // it), so a low birth threshold starts tracks early without reporting unconfirmed ones.
+  // 0 = every birth reported at once.
+  float confirm_threshold = 0.0F;
   // The per-frame budget's bound on live tracks (budget.max_tracks; docs/reliability.md): a birth
   // beyond it is refused and counted, so a clutter storm cannot grow the graph without bound
   // while every track already held keeps running.

@@ -169,6 +169,34 @@ TEST(Tracker, ABirthThresholdBelowOneStartsConfidentDetectionsAtOnce) {
   EXPECT_EQ(tracker.tracks()[0].id, 1u);
 }
 
+// updater.confirm_threshold: a single-detection birth below it is tracked at once but reported
+// only when a second detection joins it; one that never gets one is never reported.
+TEST(Tracker, TentativeBirthsAreReportedOnlyOnceASecondDetectionConfirmsThem) {
+  TrackerConfig config = config2Hz();
+  config.updater.birth_threshold = 0.5F;    // the classifier gives every node 0.6: births at once
+  config.updater.confirm_threshold = 0.7F;  // and all of them tentative
+  SilentSink sink;
+  Tracker tracker(config, std::make_unique<NodeProbabilityClassifier>(), sink);
+  tracker.step(makeFrame(0.0, {car(0.0, 0.0, 1), car(0.0, 40.0, 2)}));
+  EXPECT_TRUE(tracker.tracks().empty());  // nothing reported yet
+  ASSERT_EQ(tracker.updater().tracks().size(), 2u);
+  EXPECT_TRUE(tracker.updater().preliminary().empty());  // born, not preliminary
+
+  tracker.step(makeFrame(0.5, {car(1.0, 0.0, 1)}));  // the second object is not seen again
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_EQ(tracker.tracks()[0].hits, 2u);
+  const std::uint32_t confirmed_id = tracker.tracks()[0].id;
+  for (int k = 2; k < 6; ++k) tracker.step(makeFrame(0.5 * k, {car(1.0 * k, 0.0, 1)}));
+  ASSERT_EQ(tracker.tracks().size(), 1u);  // the unconfirmed one ended without a report
+  EXPECT_EQ(tracker.tracks()[0].id, confirmed_id);
+  EXPECT_EQ(tracker.updater().tracks().size(), 1u);
+
+  config.updater.confirm_threshold = 0.5F;  // below the births' probability: reported at once
+  Tracker reporting(config, std::make_unique<NodeProbabilityClassifier>(), sink);
+  reporting.step(makeFrame(0.0, {car(0.0, 0.0, 1), car(0.0, 40.0, 2)}));
+  EXPECT_EQ(reporting.tracks().size(), 2u);
+}
+
 // budget.max_tracks: a clutter storm cannot grow the track set without bound; births beyond it
 // are refused, counted and warned about once, and the tracks already held keep being updated.
 TEST(Tracker, BirthsBeyondMaxTracksAreRefusedCountedAndTheHeldTracksGoOn) {
