@@ -37,6 +37,12 @@ torch::Tensor tensorFromRows(const nlohmann::json& rows) {
     for (int64_t j = 0; j < m; ++j) t[i][j] = rows[i][j].get<float>();
   return t;
 }
+// The fixture's forward inputs: rows, their segment ids and the number of segments.
+std::vector<c10::IValue> fixtureInputs(const nlohmann::json& expected) {
+  return {tensorFromRows(expected["values"]),
+          torch::tensor(expected["segment"].get<std::vector<int64_t>>(), torch::kLong),
+          expected["num_segments"].get<int64_t>()};
+}
 }  // namespace
 
 // The same TorchScript (index_add_ on a variable number of rows) gives the same numbers in C++ as
@@ -73,17 +79,13 @@ TEST(TorchModel, ScriptedIndexAddModuleMatchesPythonAndReference) {
 TEST(TorchModel, OptimisedForInferenceGivesTheSameOutput) {
   RecordingSink sink;
   TorchModel model(kModelPath, ComputeDevice::kCpu, sink);
-  const nlohmann::json expected = readExpected();
-  const torch::Tensor values = tensorFromRows(expected["values"]);
-  const torch::Tensor segment =
-      torch::tensor(expected["segment"].get<std::vector<int64_t>>(), torch::kLong);
-  const int64_t num_segments = expected["num_segments"].get<int64_t>();
-  const torch::Tensor before = model.forward({values, segment, num_segments}).toTensor();
+  const std::vector<c10::IValue> inputs = fixtureInputs(readExpected());
+  const torch::Tensor before = model.forward(inputs).toTensor();
   ASSERT_GT(model.module().parameters().size(), 0u);
 
   model.optimiseForInference();
   EXPECT_EQ(model.module().parameters().size(), 0u);
-  const torch::Tensor after = model.forward({values, segment, num_segments}).toTensor();
+  const torch::Tensor after = model.forward(inputs).toTensor();
   ASSERT_EQ(after.sizes(), before.sizes());
   EXPECT_TRUE(torch::allclose(after, before, 1e-6, 1e-6));
   EXPECT_TRUE(torch::all(after[3] == 0).item<bool>());
