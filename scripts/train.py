@@ -39,6 +39,9 @@ def main() -> int:
                         help="ablation: Adam's L2-in-the-gradient decay instead of decoupled decay (AdamW)")
     parser.add_argument("--lr-schedule", choices=("constant", "cosine"), default="constant",
                         help="constant (paper) or cosine decay to 0 over the run")
+    parser.add_argument("--average-from", type=float, default=1.0,
+                        help="average the weights after every step from this fraction of the run on and "
+                             "export the average (SWA; e.g. 0.5 = the second half; 1 = off)")
     parser.add_argument("--class-balance-power", type=float, default=0.0,
                         help="per-class loss weights (mean count / class count) ** P (0 = off, 0.5 = "
                              "square root of the inverse frequency)")
@@ -89,7 +92,8 @@ def run_stage(args: argparse.Namespace, out: Path) -> None:
                             learning_rate=args.learning_rate, weight_decay=args.weight_decay,
                             decoupled_weight_decay=not args.coupled_weight_decay,
                             lr_schedule=args.lr_schedule, class_balance_power=args.class_balance_power,
-                            use_focal_loss=not args.no_focal_loss, seed=args.seed)
+                            use_focal_loss=not args.no_focal_loss, average_from=args.average_from,
+                            seed=args.seed)
     torch.manual_seed(args.seed)
     model = NmpNetwork(iterations=args.iterations, use_velocity=sources["use_velocity"],
                        use_node_features=not args.no_node_features, use_edge_features=not args.no_edge_features,

@@ -40,6 +40,10 @@ class TrainingConfig:
     # first epoch, scaled to mean 1 per detection; an edge takes its detection's class.
     # 0 = every element alike (the paper). Cars outnumber pedestrians and cyclists many times.
     class_balance_power: float = 0.0
+    # Weight averaging (SWA): from this fraction of the run on, the weights after every step are
+    # averaged, and the average is the trained model. 1 = off (the last step's weights). The
+    # last step of a constant-rate run is one noisy point of a walk whose seed decides much.
+    average_from: float = 1.0
     seed: int = 0
 
 
@@ -198,9 +202,10 @@ def train(model: NmpNetwork, graphs_of_epoch: Callable[[int], List[Graph]], conf
     model.to(device).train()
     optimiser = make_optimiser(model, config)
     log = TrainingLog()
+    average = None
     start_epoch, first = 0, None
     if checkpoints is not None and (checkpoints / CHECKPOINT).exists():
-        log = resume(checkpoints / CHECKPOINT, model, optimiser)  # normalisers included
+        log, average = resume(checkpoints / CHECKPOINT, model, optimiser)  # normalisers included
         start_epoch = len(log.history)
         print(f"resumed from {checkpoints / CHECKPOINT} after epoch {start_epoch}")
     else:
@@ -226,14 +231,20 @@ def train(model: NmpNetwork, graphs_of_epoch: Callable[[int], List[Graph]], conf
             loss.backward()
             optimiser.step()
             losses.append(float(loss))
+            if (epoch + (step + 1) / len(batches)) / config.epochs > config.average_from:
+                if average is None:  # made after the normalisers are fitted: it copies them
+                    average = torch.optim.swa_utils.AveragedModel(model)
+                average.update_parameters(model)
         log.history.append(float(np.mean(losses)) if losses else float("nan"))
         log.head_metrics.append(head_metrics(model, graphs, config.batch_size, device))
         summary = ", ".join(f"{head} acc {m['accuracy']:.3f} P {m['precision']:.3f} R {m['recall']:.3f}"
                             for head, m in log.head_metrics[-1].items())
         print(f"epoch {epoch + 1}: mean loss {log.history[-1]:.4f} over {len(losses)} batches; {summary}")
         if checkpoints is not None:
-            save_checkpoint(checkpoints / CHECKPOINT, model, optimiser, config, log, provenance)
+            save_checkpoint(checkpoints / CHECKPOINT, model, optimiser, config, log, provenance, average)
             write_log(checkpoints / "training_log.csv", log)
+    if average is not None:
+        model.load_state_dict(average.module.state_dict())
     return model.cpu().eval(), log
 
 
@@ -254,14 +265,16 @@ def model_arguments(model: NmpNetwork) -> dict:
 
 
 def save_checkpoint(path: Path, model: NmpNetwork, optimiser: Optional[torch.optim.Optimizer],
-                    config: TrainingConfig, log: TrainingLog, extra: Optional[dict] = None) -> None:
+                    config: TrainingConfig, log: TrainingLog, extra: Optional[dict] = None,
+                    average: Optional[torch.optim.swa_utils.AveragedModel] = None) -> None:
     """Everything an interrupted run needs to go on, and everything export needs (the model's
     constructor arguments and weights), so a model trained elsewhere is exported here."""
     path.parent.mkdir(parents=True, exist_ok=True)
     state = {"model": model.state_dict(), "model_arguments": model_arguments(model),
              "optimiser": optimiser.state_dict() if optimiser is not None else None,
              "config": asdict(config), "log": asdict(log), "python_random": random.getstate(),
-             "torch_random": torch.get_rng_state(), "extra": extra or {}}
+             "torch_random": torch.get_rng_state(), "extra": extra or {},
+             "average": average.state_dict() if average is not None else None}
     partial = path.with_suffix(".partial")
     torch.save(state, partial)
     partial.replace(path)  # a run killed while writing leaves the last good checkpoint
@@ -279,8 +292,10 @@ def config_and_log(state: dict) -> Tuple[TrainingConfig, TrainingLog]:
     return TrainingConfig(**settings), TrainingLog(**state.get("log", moved))
 
 
-def resume(path: Path, model: NmpNetwork, optimiser: torch.optim.Optimizer) -> TrainingLog:
-    """Restores a checkpoint of the same run; returns its log (one entry per epoch done)."""
+def resume(path: Path, model: NmpNetwork,
+           optimiser: torch.optim.Optimizer) -> Tuple[TrainingLog, Optional[torch.optim.swa_utils.AveragedModel]]:
+    """Restores a checkpoint of the same run; returns its log (one entry per epoch done) and its
+    weight average so far (None before averaging starts)."""
     state = load_checkpoint(path)
     if state["model_arguments"] != model_arguments(model):
         raise SystemExit(f"{path} is of another model ({state['model_arguments']}); use another folder")
@@ -288,7 +303,11 @@ def resume(path: Path, model: NmpNetwork, optimiser: torch.optim.Optimizer) -> T
     optimiser.load_state_dict(state["optimiser"])
     random.setstate(state["python_random"])
     torch.set_rng_state(state["torch_random"])
-    return config_and_log(state)[1]
+    average = None
+    if state.get("average") is not None:
+        average = torch.optim.swa_utils.AveragedModel(model)
+        average.load_state_dict(state["average"])
+    return config_and_log(state)[1], average
 
 
 def model_from_checkpoint(path: Path) -> Tuple[NmpNetwork, TrainingConfig, TrainingLog, dict]:

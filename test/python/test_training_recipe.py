@@ -14,7 +14,7 @@ from ogr3mot_tools.sequence import write_sequence
 from ogr3mot_tools.shortcut import shortcut_statistics
 from ogr3mot_tools.synthetic import DetectorModel, SceneConfig, generate_scene
 from ogr3mot_tools.training import (GraphRecipe, TrainingConfig, add_graph_arguments, batch_loss, class_weights,
-                                    collate, epoch_graphs, graph_recipe, make_optimiser, scheduled_rate)
+                                    collate, epoch_graphs, graph_recipe, make_optimiser, scheduled_rate, train)
 
 CONFIG = REPO_ROOT / "config" / "tracker.yaml"
 
@@ -90,6 +90,36 @@ def test_cosine_schedule_falls_from_the_rate_to_zero() -> None:
     assert scheduled_rate(config, 0.5) == pytest.approx(5e-4)
     assert scheduled_rate(config, 0.999) < 1e-8
     assert scheduled_rate(TrainingConfig(learning_rate=1e-3), 0.9) == 1e-3
+
+
+def averaging_run(epochs: int, average_from: float, checkpoints: Path | None = None,
+                  stop_at_epoch: int | None = None) -> dict:
+    """One batch per epoch at a constant rate, so the first k steps of runs of any length agree."""
+    torch.manual_seed(5)
+    graphs = [one_hot_graph([2, 4, 4]), one_hot_graph([2, 2, 3, 4])]
+
+    def graphs_of_epoch(epoch: int) -> list:
+        if epoch == stop_at_epoch:
+            raise KeyboardInterrupt
+        return graphs
+
+    config = TrainingConfig(iterations=1, epochs=epochs, batch_size=2, average_from=average_from, seed=5)
+    return train(NmpNetwork(iterations=1), graphs_of_epoch, config, checkpoints=checkpoints)[0].state_dict()
+
+
+def test_weight_averaging_exports_the_mean_of_the_steps_it_averages(tmp_path) -> None:
+    after_three, after_four = averaging_run(3, 1.0), averaging_run(4, 1.0)
+    averaged = averaging_run(4, 0.5)  # steps end at progress 0.25, 0.5, 0.75, 1: the last two count
+    for name, value in averaged.items():
+        torch.testing.assert_close(value, (after_three[name] + after_four[name]) / 2, msg=name)
+    assert not torch.equal(averaged["encode_detection.0.weight"], after_four["encode_detection.0.weight"])
+
+    # A run broken after its third epoch resumes with the average it had so far.
+    with pytest.raises(KeyboardInterrupt):
+        averaging_run(4, 0.5, tmp_path, stop_at_epoch=3)
+    resumed = averaging_run(4, 0.5, tmp_path)
+    for name, value in averaged.items():
+        torch.testing.assert_close(resumed[name], value, msg=name)
 
 
 def test_node_self_input_gives_isolated_detections_their_own_score() -> None:
