@@ -54,6 +54,7 @@ def write_fold_splits(splits_file: Path, train_split: str, folds: int) -> List[s
 
 
 def score(args: argparse.Namespace, split: str, tracker: str, out: Path, model: Path = None) -> dict:
+    """The devkit's metrics of one held-out fold: {"overall": ..., "per_class": ...}."""
     metrics = out / "benchmark.json"
     if not metrics.exists():
         command = [sys.executable, str(SCRIPTS / "benchmark_tracking.py"), "--sequences", str(args.sequences),
@@ -63,7 +64,7 @@ def score(args: argparse.Namespace, split: str, tracker: str, out: Path, model: 
         if model is not None:
             command += ["--model", str(model)]
         run(command)
-    return json.loads(metrics.read_text())[tracker]["overall"]
+    return json.loads(metrics.read_text())[tracker]
 
 
 def main() -> int:
@@ -95,6 +96,8 @@ def main() -> int:
     seeds = [int(s) for s in args.seeds.split(",")] if learned else [0]
     folder = args.out / args.name
     amota: Dict[int, List[float]] = {}
+    class_amota: Dict[str, List[float]] = {}  # over folds and seeds where the class has ground truth
+    ids: List[float] = []
     for seed in seeds:
         for k, split in enumerate(held_out):
             model = None
@@ -106,16 +109,26 @@ def main() -> int:
                     run([sys.executable, str(SCRIPTS / "train.py"), "--sequences", str(args.sequences),
                          "--split", split.replace("_heldout", "_train"), "--splits-file", str(splits_file),
                          "--config", str(args.config), "--seed", str(seed), "--out", str(model), *train_arguments])
-            overall = score(args, split, args.tracker, folder / f"eval_fold{k}_s{seed}", model)
+            metrics = score(args, split, args.tracker, folder / f"eval_fold{k}_s{seed}", model)
+            overall = metrics["overall"]
             amota.setdefault(seed, []).append(overall["amota"])
+            ids.append(overall["ids"])
+            for name, values in metrics["per_class"].items():
+                if values["ids"] is not None:  # the devkit gives no IDS for a class without ground truth
+                    class_amota.setdefault(name, []).append(values["amota"])
             print(f"{args.name} fold {k} seed {seed}: AMOTA {overall['amota']:.3f}, IDS {overall['ids']}")
     per_seed = [float(np.mean(v)) for v in amota.values()]
     summary = {"name": args.name, "tracker": args.tracker, "train_arguments": train_arguments, "folds": args.folds,
                "amota_per_seed_and_fold": {str(s): v for s, v in amota.items()},
-               "amota_mean": float(np.mean(per_seed)), "amota_std_over_seeds": float(np.std(per_seed))}
+               "amota_mean": float(np.mean(per_seed)), "amota_std_over_seeds": float(np.std(per_seed)),
+               "amota_per_class": {c: float(np.mean(v)) for c, v in sorted(class_amota.items())},
+               "ids_mean": float(np.mean(ids))}
     (folder / "summary.json").write_text(json.dumps(summary, indent=2))
     print(f"{args.name}: cross-validation AMOTA {summary['amota_mean']:.3f} ± {summary['amota_std_over_seeds']:.3f} "
-          f"({len(seeds)} seed(s) x {args.folds} folds)")
+          f"({len(seeds)} seed(s) x {args.folds} folds; per seed "
+          f"{', '.join(f'{a:.3f}' for a in per_seed)}); "
+          + ", ".join(f"{c} {a:.3f}" for c, a in summary["amota_per_class"].items())
+          + f"; IDS {summary['ids_mean']:.1f}")
     return 0
 
 
