@@ -167,17 +167,21 @@ class NmpNetwork(nn.Module):
                 torch.cat([h_td, h_d[track_edge_detection], h_d0[track_edge_detection]], 1))
             if not self.use_track_nodes:
                 from_tracks = from_tracks * 0.0
-            to_tracks = self.message_to_track(torch.cat([h_td, h_t[track_edge_track], h_t0[track_edge_track]], 1))
             detection_inputs = [scatter_sum(past, edge_target, num_detections),
                                 scatter_sum(future, edge_source, num_detections),
                                 scatter_sum(from_tracks, track_edge_detection, num_detections)]
-            track_inputs = [scatter_sum(to_tracks, track_edge_track, num_tracks)]
             if self.node_self_input:
                 detection_inputs += [h_d, h_d0]
-                track_inputs += [h_t, h_t0]
+            last = iteration == self.iterations - 1
+            if every_iteration or not last:  # the last track-node update feeds no head
+                to_tracks = self.message_to_track(
+                    torch.cat([h_td, h_t[track_edge_track], h_t0[track_edge_track]], 1))
+                track_inputs = [scatter_sum(to_tracks, track_edge_track, num_tracks)]
+                if self.node_self_input:
+                    track_inputs += [h_t, h_t0]
+                h_t = self.update_track(torch.cat(track_inputs, 1))
             h_d = self.update_detection(torch.cat(detection_inputs, 1))
-            h_t = self.update_track(torch.cat(track_inputs, 1))
-            if every_iteration or iteration == self.iterations - 1:
+            if every_iteration or last:
                 out.append((self.classify_detection(h_d).squeeze(1), self.classify_detection_edge(h_dd).squeeze(1),
                             self.classify_track_edge(h_td).squeeze(1)))
         if self.iterations == 0:

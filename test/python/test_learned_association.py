@@ -204,8 +204,9 @@ def test_every_committed_model_loads_and_runs_in_cpp_as_in_python(model, scenes)
 
 @pytest.mark.parametrize("model", SHIPPED_MODELS, ids=lambda path: path.name)
 def test_the_inference_forward_gives_the_shipped_models_scores(model, scenes) -> None:
-    # Today's forward runs the classifier heads after the last iteration only; the shipped files
-    # were scripted with heads after every iteration: same weights, same scores.
+    # Today's forward runs the classifier heads after the last iteration only and skips that
+    # iteration's track-node update; the shipped files were scripted with heads after every
+    # iteration and every update: same weights, same scores.
     info = json.loads(model.with_suffix(".json").read_text())
     shipped = torch.jit.load(str(model)).eval()
     network = NmpNetwork(iterations=info["iterations"], window_frames=info["window_frames"],
