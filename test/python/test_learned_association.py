@@ -12,6 +12,7 @@ import pytest
 import torch
 from conftest import REPO_ROOT, ogr3mot_binary
 from fake_models import IntClasses, TensorOutput
+from ogr3mot_tools.ensemble import write_ensemble
 from ogr3mot_tools.nmp import NmpNetwork, graph_tensors
 from ogr3mot_tools.sequence import write_sequence
 from ogr3mot_tools.synthetic import SceneConfig, generate_scene
@@ -174,6 +175,31 @@ def test_shards_keep_the_graphs_and_an_interrupted_training_resumes_identically(
     with torch.no_grad():
         expected = resumed(*graph_tensors(loaded[6]))
     np.testing.assert_allclose(cpp.classify(loaded[6])["track_edge"], expected[2].numpy(), atol=1e-5, rtol=0)
+
+
+def test_an_ensemble_scores_the_mean_of_its_members_in_cpp(scenes, tmp_path) -> None:
+    py = bindings()
+    paths = []
+    for seed in (1, 2):
+        torch.manual_seed(seed)
+        paths.append(tmp_path / f"member{seed}.pt")
+        export(NmpNetwork(iterations=1), paths[-1], TrainingConfig(iterations=1, seed=seed), {"seed": seed})
+    write_ensemble(paths, tmp_path / "ensemble.pt")
+    assert len(json.loads((tmp_path / "ensemble.json").read_text())["ensemble_of"]) == 2
+    cpp = py.NmpClassifier(str(tmp_path / "ensemble.pt"), "cpu", 3, True)  # its weights digest checked
+    members = [torch.jit.load(str(path)).eval() for path in paths]
+    for g in py.generate_graphs(str(scenes[1]), str(CONFIG))[4:8]:
+        with torch.no_grad():
+            scores = [member(*graph_tensors(g)) for member in members]
+        got = cpp.classify(g)
+        for k, name in enumerate(("detection", "detection_edge", "track_edge")):
+            mean = ((scores[0][k] + scores[1][k]) / 2).numpy()
+            np.testing.assert_allclose(got[name], mean, atol=1e-5, rtol=0)
+
+    # Members made for other tracker settings do not make one model.
+    export(NmpNetwork(iterations=1, window_frames=4), tmp_path / "t4.pt", TrainingConfig(iterations=1), {})
+    with pytest.raises(ValueError, match="window_frames"):
+        write_ensemble([paths[0], tmp_path / "t4.pt"], tmp_path / "mixed.pt")
 
 
 SHIPPED_MODELS = sorted((REPO_ROOT / "models").glob("*.pt"))
