@@ -61,6 +61,8 @@ def main() -> int:
                         help="write only the final checkpoint (final.pt), to export with "
                              "scripts/export_model.py where the deployment's torch runs")
     args = parser.parse_args()
+    if not 0.0 <= args.average_from <= 1.0:
+        parser.error(f"--average-from must be in [0, 1], got {args.average_from}")
     if args.two_stage:
         if args.shards or args.driver_model or args.no_export:
             parser.error("--two-stage makes its own graphs and exports both models")

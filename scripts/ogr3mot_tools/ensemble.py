@@ -16,11 +16,6 @@ SHARED_ATTRIBUTES = ("feature_schema_version", "window_frames", "iterations", "u
                      "classes")
 
 
-def member_attribute(member: nn.Module, name: str):
-    # Models exported before velocity_optional existed were trained on one kind of detector.
-    return getattr(member, name) if hasattr(member, name) else False
-
-
 class NmpEnsemble(nn.Module):
     feature_schema_version: int
     window_frames: int
@@ -36,7 +31,8 @@ class NmpEnsemble(nn.Module):
         if not members:
             raise ValueError("an ensemble needs at least one member")
         for name in SHARED_ATTRIBUTES:
-            values = [member_attribute(m, name) for m in members]
+            # Models exported before velocity_optional existed lack it (one kind of detector).
+            values = [getattr(m, name, False) for m in members]
             if any(v != values[0] for v in values):
                 raise ValueError(f"the members differ in {name}: {values}")
             setattr(self, name, values[0])
