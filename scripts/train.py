@@ -45,6 +45,9 @@ def main() -> int:
     parser.add_argument("--class-balance-power", type=float, default=0.0,
                         help="per-class loss weights (mean count / class count) ** P (0 = off, 0.5 = "
                              "square root of the inverse frequency)")
+    parser.add_argument("--prior-balance-power", type=float, default=0.0,
+                        help="per head and class, weight positives and negatives so that every class has the "
+                             "head's pooled positive rate (1), part of the way (0 < P < 1) or not at all (0)")
     parser.add_argument("--node-self-input", action="store_true",
                         help="node updates also see the node's previous and initial embeddings (not in Eq. 5)")
     parser.add_argument("--no-focal-loss", action="store_true", help="plain binary cross-entropy")
@@ -94,6 +97,7 @@ def run_stage(args: argparse.Namespace, out: Path) -> None:
                             learning_rate=args.learning_rate, weight_decay=args.weight_decay,
                             decoupled_weight_decay=not args.coupled_weight_decay,
                             lr_schedule=args.lr_schedule, class_balance_power=args.class_balance_power,
+                            prior_balance_power=args.prior_balance_power,
                             use_focal_loss=not args.no_focal_loss, average_from=args.average_from,
                             seed=args.seed)
     torch.manual_seed(args.seed)

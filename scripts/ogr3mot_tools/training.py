@@ -40,6 +40,12 @@ class TrainingConfig:
     # first epoch, scaled to mean 1 per detection; an edge takes its detection's class.
     # 0 = every element alike (the paper). Cars outnumber pedestrians and cyclists many times.
     class_balance_power: float = 0.0
+    # Per-class prior balance: per head, positives and negatives of each class weighted so that
+    # the class's positive rate becomes the head's pooled rate (power 1; 0 = off, between: a
+    # partial move), scaled to mean 1 per element. Without it the model learns each class's
+    # precision in the training sequences as a prior (3 % true pedestrian detections in one fold,
+    # 23 % on kitti_val) and rejects a class whose prior is low there.
+    prior_balance_power: float = 0.0
     # Weight averaging (SWA): from this fraction of the run on, the weights after every step are
     # averaged, and the average is the trained model. 1 = off (the last step's weights). The
     # last step of a constant-rate run is one noisy point of a walk whose seed decides much.
@@ -51,6 +57,8 @@ class TrainingConfig:
 class TrainingLog:
     """What a run found and measured (the settings stay in TrainingConfig)."""
     class_weights: List[float] = field(default_factory=list)  # per CLASSES entry; empty = all alike
+    # Per head, per CLASSES entry: [weight of negatives, weight of positives]; empty = off.
+    prior_weights: List[List[List[float]]] = field(default_factory=list)
     history: List[float] = field(default_factory=list)  # mean loss per epoch
     # Per epoch, per head (detection, detection_edge, track_edge): accuracy, precision and recall
     # at the 0.5 threshold, measured on that epoch's graphs after the epoch.
@@ -73,6 +81,7 @@ class GraphRecipe:
     seed: int = 0
 
 
+HEADS = ("detection", "detection_edge", "track_edge")
 
 # The node set each index input points into: its values shift when graphs are merged.
 INDEX_NODE_SET = {"detection_edge_source": "detection", "detection_edge_target": "detection",
@@ -121,24 +130,66 @@ def class_weights(graphs: Sequence[Graph], power: float) -> List[float]:
     return weights.tolist()
 
 
-def element_weights(inputs: List[torch.Tensor], weights: Sequence[float]) -> List[Optional[torch.Tensor]]:
-    """Loss weight of each detection, detection edge (its source's class) and track edge (its
-    detection's class) from per-class weights; None when there are none (all alike)."""
-    if not weights:
-        return [None, None, None]
-    table = torch.tensor(list(weights), dtype=torch.float32, device=inputs[0].device)
-    per_detection = table[detection_classes(inputs[MODEL_INPUTS.index("detection_features")])]
+def element_classes(inputs: List[torch.Tensor]) -> List[torch.Tensor]:
+    """Class of each detection, detection edge (its source's) and track edge (its detection's)."""
+    per_detection = detection_classes(inputs[MODEL_INPUTS.index("detection_features")])
     return [per_detection, per_detection[inputs[MODEL_INPUTS.index("detection_edge_source")]],
             per_detection[inputs[MODEL_INPUTS.index("track_edge_detection")]]]
 
 
+def prior_weights(graphs: Sequence[Graph], power: float) -> List[List[List[float]]]:
+    """Per head and class, [negative, positive] weights ((pooled rate / class rate) ** power for
+    positives, the same with the negative rates for negatives), scaled to mean 1 per element of
+    the head; a class without positives or without negatives keeps weight 1."""
+    totals = torch.zeros(len(HEADS), len(CLASSES), dtype=torch.float64)
+    positives = torch.zeros_like(totals)
+    for g in graphs:
+        inputs, labels = collate([g])
+        for head, (classes, target) in enumerate(zip(element_classes(inputs), labels)):
+            totals[head] += torch.bincount(classes, minlength=len(CLASSES)).double()
+            positives[head] += torch.bincount(classes[target >= 0.5], minlength=len(CLASSES)).double()
+    tables = []
+    for total, positive in zip(totals, positives):
+        rate = positive / total.clamp(min=1)
+        pooled = positive.sum() / total.sum().clamp(min=1)
+        mixed = (positive > 0) & (positive < total)
+        weights = torch.ones(len(CLASSES), 2, dtype=torch.float64)
+        weights[mixed, 0] = ((1 - pooled) / (1 - rate[mixed])) ** power
+        weights[mixed, 1] = (pooled / rate[mixed]) ** power
+        mass = ((total - positive) * weights[:, 0] + positive * weights[:, 1]).sum()
+        if mass > 0:
+            weights *= total.sum() / mass
+        tables.append(weights.tolist())
+    return tables
+
+
+def element_weights(inputs: List[torch.Tensor], labels: List[torch.Tensor], class_table: Sequence[float],
+                    prior_table: Sequence) -> List[Optional[torch.Tensor]]:
+    """Loss weight of each element of each head from the per-class weights and the per-class,
+    per-label prior weights; None for a head when both are off (all alike)."""
+    weights: List[Optional[torch.Tensor]] = [None] * len(HEADS)
+    if not class_table and not prior_table:
+        return weights
+    for head, (classes, target) in enumerate(zip(element_classes(inputs), labels)):
+        weight = torch.ones(classes.shape, dtype=torch.float32, device=classes.device)
+        if class_table:
+            weight = weight * torch.tensor(list(class_table), dtype=torch.float32, device=classes.device)[classes]
+        if prior_table:
+            table = torch.tensor(prior_table[head], dtype=torch.float32, device=classes.device)
+            weight = weight * table[classes, (target >= 0.5).long()]
+        weights[head] = weight
+    return weights
+
+
 def batch_loss(model: NmpNetwork, inputs: List[torch.Tensor], labels: List[torch.Tensor],
-               config: TrainingConfig, class_weights: Sequence[float] = ()) -> torch.Tensor:
+               config: TrainingConfig, class_weights: Sequence[float] = (),
+               prior_weights: Sequence = ()) -> torch.Tensor:
     """Loss of every classification at every iteration (Sec. 3.2), each task normalised by its
-    element count; class_weights (per CLASSES entry) weight each element by its class."""
+    element count; class_weights (per CLASSES entry) weight each element by its class,
+    prior_weights (per head, class and label) by its class and label."""
     total = torch.zeros((), device=inputs[0].device)
     per_iteration = model.logits_per_iteration(*inputs)
-    weights = element_weights(inputs, class_weights)
+    weights = element_weights(inputs, labels, class_weights, prior_weights)
     for logits in per_iteration:
         for output, target, weight in zip(logits, labels, weights):
             if target.numel() == 0:
@@ -158,8 +209,6 @@ def scheduled_rate(config: TrainingConfig, progress: float) -> float:
         return config.learning_rate * 0.5 * (1.0 + math.cos(math.pi * progress))
     return config.learning_rate
 
-
-HEADS = ("detection", "detection_edge", "track_edge")
 
 
 @torch.no_grad()
@@ -214,6 +263,11 @@ def train(model: NmpNetwork, graphs_of_epoch: Callable[[int], List[Graph]], conf
         if config.class_balance_power:
             log.class_weights = class_weights(first, config.class_balance_power)
             print("class weights: " + ", ".join(f"{c} {w:.2f}" for c, w in zip(CLASSES, log.class_weights)))
+        if config.prior_balance_power:
+            log.prior_weights = prior_weights(first, config.prior_balance_power)
+            for head, table in zip(HEADS, log.prior_weights):
+                print(f"prior weights {head} (negative/positive): "
+                      + ", ".join(f"{c} {n:.2f}/{p:.2f}" for c, (n, p) in zip(CLASSES, table)))
     for epoch in range(start_epoch, config.epochs):
         graphs = first if epoch == 0 and first is not None else graphs_of_epoch(epoch)
         graphs = [g for g in graphs if len(g["detection_features"]) > 0]
@@ -226,7 +280,7 @@ def train(model: NmpNetwork, graphs_of_epoch: Callable[[int], List[Graph]], conf
             inputs, labels = collate(graphs[start:start + config.batch_size])
             inputs = [x.to(device) for x in inputs]
             labels = [y.to(device) for y in labels]
-            loss = batch_loss(model, inputs, labels, config, log.class_weights)
+            loss = batch_loss(model, inputs, labels, config, log.class_weights, log.prior_weights)
             optimiser.zero_grad()
             loss.backward()
             optimiser.step()
@@ -344,6 +398,7 @@ def export(model: NmpNetwork, path: Path, config: TrainingConfig, extra: dict,
             "feature_schema_version": model.feature_schema_version, "torch_version": torch.__version__}
     info.setdefault("commit", source_commit())
     info["class_weights"] = log.class_weights if log else []
+    info["prior_weights"] = log.prior_weights if log else []
     model.training_info = json.dumps(info)
     if log:
         info.update(history=log.history, head_metrics=log.head_metrics)

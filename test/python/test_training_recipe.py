@@ -14,7 +14,8 @@ from ogr3mot_tools.sequence import write_sequence
 from ogr3mot_tools.shortcut import shortcut_statistics
 from ogr3mot_tools.synthetic import DetectorModel, SceneConfig, generate_scene
 from ogr3mot_tools.training import (GraphRecipe, TrainingConfig, add_graph_arguments, batch_loss, class_weights,
-                                    collate, epoch_graphs, graph_recipe, make_optimiser, scheduled_rate, train)
+                                    collate, element_weights, epoch_graphs, graph_recipe, make_optimiser,
+                                    prior_weights, scheduled_rate, train)
 
 CONFIG = REPO_ROOT / "config" / "tracker.yaml"
 
@@ -82,6 +83,30 @@ def test_balanced_loss_weighs_each_element_by_its_class() -> None:
     unit = batch_loss(model, inputs, labels, TrainingConfig(), [1.0] * 7)
     doubled = batch_loss(model, inputs, labels, TrainingConfig(), [2.0] * 7)
     assert torch.allclose(plain, unit) and torch.allclose(doubled, 2 * plain)
+
+
+def test_prior_weights_give_every_class_the_pooled_positive_rate() -> None:
+    car, pedestrian = 2, 4
+    graph = one_hot_graph([car] * 10 + [pedestrian] * 10)
+    graph["label_detection"] = torch.tensor([1.0] * 8 + [0.0] * 2 + [1.0] + [0.0] * 9).numpy()  # 80 % / 10 %
+    inputs, labels = collate([graph])
+    weights = element_weights(inputs, labels, (), prior_weights([graph], power=1.0))[0]
+    for rows in (slice(0, 10), slice(10, 20)):
+        weighted_rate = (weights[rows] * labels[0][rows]).sum() / weights[rows].sum()
+        assert float(weighted_rate) == pytest.approx(9 / 20)  # the pooled rate
+    assert float(weights.mean()) == pytest.approx(1.0)
+    unchanged = element_weights(inputs, labels, (), prior_weights([graph], power=0.0))[0]
+    assert torch.allclose(unchanged, torch.ones(20))
+    # Detection edges are all negative for both classes: nothing to balance.
+    assert torch.allclose(element_weights(inputs, labels, (), prior_weights([graph], 1.0))[1], torch.ones(19))
+
+
+def test_a_prior_balanced_run_records_its_weights_in_the_log() -> None:
+    graph = one_hot_graph([2, 2, 4, 4])
+    graph["label_detection"] = torch.tensor([1.0, 0.0, 0.0, 0.0]).numpy()
+    config = TrainingConfig(iterations=1, epochs=1, batch_size=1, prior_balance_power=1.0)
+    _, log = train(NmpNetwork(iterations=1), lambda epoch: [graph], config)
+    assert len(log.prior_weights) == 3 and log.prior_weights[0][2] == pytest.approx([1.5, 0.5])
 
 
 def test_cosine_schedule_falls_from_the_rate_to_zero() -> None:
