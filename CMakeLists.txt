@@ -119,6 +119,7 @@ set(ogr3mot_installed "")
 add_library(ogr3mot_base
   src/compute_device.cpp
   src/log_sink.cpp
+  src/graph_padding.cpp
   src/object_class.cpp
   src/tracking_graph.cpp)
 target_include_directories(ogr3mot_base PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -159,11 +160,13 @@ endif()
 # ---- libtorch boundary (the only code that sees torch; needs no PCL) --------------------------
 if(OGR3MOT_WITH_TORCH)
   add_library(ogr3mot_torch
+    src/model_io.cpp
     src/nmp_classifier.cpp
     src/torch_model.cpp)
   target_link_libraries(ogr3mot_torch PUBLIC ogr3mot_base PRIVATE ${TORCH_LIBRARIES} OpenSSL::Crypto)
   target_compile_options(ogr3mot_torch PRIVATE -Wall -Wextra)
   if(OGR3MOT_WITH_CUDA)
+    target_sources(ogr3mot_torch PRIVATE src/cuda_graph_runner.cpp)
     target_compile_definitions(ogr3mot_torch PRIVATE OGR3MOT_WITH_CUDA)
     # An --as-needed linker drops libtorch_cuda (nothing references it directly), and then
     # torch::cuda::is_available() is false at run time.

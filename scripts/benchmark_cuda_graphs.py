@@ -30,14 +30,15 @@ class CapturedBucket:
         side.wait_stream(torch.cuda.current_stream())
         with torch.cuda.stream(side), torch.no_grad():
             for _ in range(3):  # warm-up (TorchScript's first runs optimise the graph) off the capture
-                model(*device_in)
+                scores = model(*device_in)
         torch.cuda.current_stream().wait_stream(side)
+        # Host buffers before the capture: pinned allocation is not a stream operation.
+        self.host_out = [torch.empty(s.shape, dtype=s.dtype, pin_memory=True) for s in scores]
         self.graph = torch.cuda.CUDAGraph()
         with torch.cuda.graph(self.graph, pool=pool), torch.no_grad():
             for target, source in zip(device_in, self.host_in):
                 target.copy_(source, non_blocking=True)
             scores = model(*device_in)
-            self.host_out = [torch.empty(s.shape, dtype=s.dtype, pin_memory=True) for s in scores]
             for target, source in zip(self.host_out, scores):
                 target.copy_(source, non_blocking=True)
 

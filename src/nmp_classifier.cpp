@@ -8,52 +8,17 @@
 #include <map>
 #include <sstream>
 
+#include "model_io.h"
 #include "ogr3mot/object_class.h"
 #include "ogr3mot/torch_model.h"
+
+#ifdef OGR3MOT_WITH_CUDA
+#include "cuda_graph_runner.h"
+#endif
 
 namespace ogr3mot {
 
 namespace {
-
-// The model's eight inputs as (data, element count, columns, dtype), in its argument order.
-struct InputArray {
-  const void* data;
-  std::size_t elements;
-  std::int64_t columns;  // 0: a vector
-  torch::ScalarType type;
-  std::size_t bytes() const {
-    return elements * (type == torch::kFloat32 ? sizeof(float) : sizeof(std::int64_t));
-  }
-};
-
-std::array<InputArray, 8> inputArrays(const TrackingGraph& g) {
-  return {{{g.detection_features.data(), g.detection_features.size(), kDetectionFeatureDim,
-            torch::kFloat32},
-           {g.track_features.data(), g.track_features.size(), kTrackFeatureDim, torch::kFloat32},
-           {g.detection_edge_features.data(), g.detection_edge_features.size(),
-            kDetectionEdgeFeatureDim, torch::kFloat32},
-           {g.track_edge_features.data(), g.track_edge_features.size(), kTrackEdgeFeatureDim,
-            torch::kFloat32},
-           {g.detection_edge_source.data(), g.detection_edge_source.size(), 0, torch::kInt64},
-           {g.detection_edge_target.data(), g.detection_edge_target.size(), 0, torch::kInt64},
-           {g.track_edge_track_node.data(), g.track_edge_track_node.size(), 0, torch::kInt64},
-           {g.track_edge_detection.data(), g.track_edge_detection.size(), 0, torch::kInt64}}};
-}
-
-// A tensor over memory owned elsewhere (the graph or a staging buffer); the model only reads it.
-torch::Tensor view(void* data, const InputArray& array, const torch::Device& device) {
-  const auto options = torch::TensorOptions().dtype(array.type).device(device);
-  if (array.columns == 0)
-    return torch::from_blob(data, {static_cast<std::int64_t>(array.elements)}, options);
-  return torch::from_blob(
-      data, {static_cast<std::int64_t>(array.elements) / array.columns, array.columns}, options);
-}
-
-constexpr std::size_t kAlignment = 256;  // keeps every device view aligned for vector loads
-
-std::size_t aligned(std::size_t bytes) {
-  return (bytes + kAlignment - 1) / kAlignment * kAlignment;
-}
 
 template <typename T>
 T attribute(const torch::jit::Module& module, const std::string& path, const char* name) {
@@ -67,32 +32,6 @@ T attribute(const torch::jit::Module& module, const std::string& path, const cha
     throw ModelLoadError("model '" + path + "': attribute '" + name + "' has the wrong type (" +
                          module.attr(name).tagKind() + ")");
   }
-}
-
-// The three score vectors of a forward, checked against the graph: a tuple of three float
-// tensors, one score per detection, detection edge and track edge.
-std::array<torch::Tensor, 3> checkedOutputs(const c10::IValue& output, const TrackingGraph& graph) {
-  const auto fail = [](const std::string& problem) -> std::array<torch::Tensor, 3> {
-    throw ModelOutputError("the NMP model's output " + problem);
-  };
-  if (!output.isTuple()) return fail("is a " + output.tagKind() + ", not a tuple of 3 tensors");
-  const auto& elements = output.toTupleRef().elements();
-  if (elements.size() != 3)
-    return fail("has " + std::to_string(elements.size()) + " elements, not 3");
-  // Counted from the model's inputs (the rows it was given), not the graph's bookkeeping.
-  const std::array<std::size_t, 3> expected = {
-      graph.detection_features.size() / kDetectionFeatureDim, graph.detection_edge_source.size(),
-      graph.track_edge_detection.size()};
-  std::array<torch::Tensor, 3> tensors;
-  for (std::size_t k = 0; k < 3; ++k) {
-    if (!elements[k].isTensor()) return fail("element " + std::to_string(k) + " is not a tensor");
-    tensors[k] = elements[k].toTensor();
-    if (static_cast<std::size_t>(tensors[k].numel()) != expected[k]) {
-      return fail("element " + std::to_string(k) + " has " + std::to_string(tensors[k].numel()) +
-                  " scores for " + std::to_string(expected[k]) + " graph elements");
-    }
-  }
-  return tensors;
 }
 
 // SHA-256 over the state dict in name order (parameters and buffers): each entry's name, a zero
@@ -147,28 +86,68 @@ std::string checkWeights(const torch::jit::Module& module, const std::string& pa
 
 class NmpClassifier::Runtime {
  public:
-  Runtime(const std::string& model_path, ComputeDevice device, LogSink& log, int cpu_threads)
-      : model(model_path, device, log, cpu_threads) {}
+  Runtime(const std::string& model_path, ComputeDevice device, LogSink& log,
+          const NmpClassifierOptions& options)
+      : model(model_path, device, log, options.cpu_threads) {}
 
   // The model's inputs over the graph's arrays (CPU) or over one staged copy of them (CUDA).
   std::vector<c10::IValue> inputs(const TrackingGraph& graph) {
-    return model.onCuda() ? inputsOnCuda(graph) : inputsOnCpu(graph);
+    const InputArrays arrays = inputArrays(graph);
+    return model.onCuda() ? inputsOnCuda(arrays) : inputsInPlace(arrays, model.device());
   }
+
+  // The CUDA-graph path where it is on and the graph fits it; false: classify eagerly.
+  bool replay(const TrackingGraph& graph, GraphScores& scores);
+  CudaGraphStats stats() const;
+  // Call once the model is warmed up eagerly, so that a capture never sees its first runs.
+  void startCudaGraphs(bool wanted, LogSink& log);
 
   TorchModel model;
 
  private:
-  std::vector<c10::IValue> inputsOnCpu(const TrackingGraph& graph) const;
-  std::vector<c10::IValue> inputsOnCuda(const TrackingGraph& graph);
+  std::vector<c10::IValue> inputsOnCuda(const InputArrays& arrays);
 
+#ifdef OGR3MOT_WITH_CUDA
+  std::unique_ptr<CudaGraphRunner> graphs_;
+#endif
   torch::Tensor host_staging_;    // pinned, bytes
   torch::Tensor device_staging_;  // on the model's GPU, bytes
 };
 
+void NmpClassifier::Runtime::startCudaGraphs(bool wanted, LogSink& log) {
+  if (!wanted) return;
+  if (!model.onCuda()) {
+    log.log(LogLevel::kWarn, "cuda_graphs is on but the model runs on the CPU: not used");
+    return;
+  }
+#ifdef OGR3MOT_WITH_CUDA
+  graphs_ = std::make_unique<CudaGraphRunner>(model, log);
+#endif
+}
+
+#ifdef OGR3MOT_WITH_CUDA
+bool NmpClassifier::Runtime::replay(const TrackingGraph& graph, GraphScores& scores) {
+  return graphs_ && graphs_->classify(graph, scores);
+}
+
+CudaGraphStats NmpClassifier::Runtime::stats() const {
+  return graphs_ ? graphs_->stats() : CudaGraphStats{};
+}
+#else
+// A CPU-only libtorch never has the model on CUDA: no CUDA graphs.
+bool NmpClassifier::Runtime::replay(const TrackingGraph&, GraphScores&) {
+  return false;
+}
+
+CudaGraphStats NmpClassifier::Runtime::stats() const {
+  return {};
+}
+#endif
+
 NmpClassifier::NmpClassifier(const std::string& model_path, ComputeDevice device,
                              std::size_t window_frames, bool use_velocity, LogSink& log,
-                             int cpu_threads)
-    : runtime_(std::make_unique<Runtime>(model_path, device, log, cpu_threads)) {
+                             NmpClassifierOptions options)
+    : runtime_(std::make_unique<Runtime>(model_path, device, log, options)) {
   torch::jit::Module& module = runtime_->model.module();
   info_.feature_schema_version =
       static_cast<int>(attribute<std::int64_t>(module, model_path, "feature_schema_version"));
@@ -217,6 +196,7 @@ NmpClassifier::NmpClassifier(const std::string& model_path, ComputeDevice device
   } catch (const std::exception& error) {
     throw ModelLoadError("model '" + model_path + "' fails on an empty graph: " + error.what());
   }
+  runtime_->startCudaGraphs(options.cuda_graphs, log);
   log.log(LogLevel::kInfo, "loaded NMP model " + model_path + " (L = " +
                                std::to_string(info_.iterations) + ") on " + computeDevice());
 }
@@ -231,18 +211,12 @@ std::string NmpClassifier::computeDevice() const {
   return runtime_->model.deviceDescription();
 }
 
-std::vector<c10::IValue> NmpClassifier::Runtime::inputsOnCpu(const TrackingGraph& graph) const {
-  std::vector<c10::IValue> inputs;
-  for (const InputArray& array : inputArrays(graph)) {
-    inputs.emplace_back(view(const_cast<void*>(array.data), array, model.device()));
-  }
-  return inputs;
+CudaGraphStats NmpClassifier::cudaGraphStats() const {
+  return runtime_->stats();
 }
 
-std::vector<c10::IValue> NmpClassifier::Runtime::inputsOnCuda(const TrackingGraph& graph) {
-  const std::array<InputArray, 8> arrays = inputArrays(graph);
-  std::size_t total = 0;
-  for (const InputArray& array : arrays) total += aligned(array.bytes());
+std::vector<c10::IValue> NmpClassifier::Runtime::inputsOnCuda(const InputArrays& arrays) {
+  const std::size_t total = stagedBytes(arrays);
   if (!host_staging_.defined() || static_cast<std::size_t>(host_staging_.numel()) < total) {
     const auto capacity = static_cast<std::int64_t>(std::max<std::size_t>(2 * total, 1 << 16));
     host_staging_ =
@@ -250,29 +224,18 @@ std::vector<c10::IValue> NmpClassifier::Runtime::inputsOnCuda(const TrackingGrap
     device_staging_ = torch::empty(
         {capacity}, torch::TensorOptions().dtype(torch::kUInt8).device(model.device()));
   }
-  auto* host = host_staging_.data_ptr<std::uint8_t>();
-  std::size_t offset = 0;
-  for (const InputArray& array : arrays) {
-    if (array.bytes() > 0) std::memcpy(host + offset, array.data, array.bytes());
-    offset += aligned(array.bytes());
-  }
+  stage(arrays, host_staging_.data_ptr<std::uint8_t>());
   // Asynchronous on the current stream, so ordered before the forward; the host buffer is not
   // touched again until the scores have come back (a synchronising copy).
   device_staging_.narrow(0, 0, static_cast<std::int64_t>(total))
       .copy_(host_staging_.narrow(0, 0, static_cast<std::int64_t>(total)), /*non_blocking=*/true);
-  std::vector<c10::IValue> inputs;
-  auto* device = device_staging_.data_ptr<std::uint8_t>();
-  offset = 0;
-  for (const InputArray& array : arrays) {
-    inputs.emplace_back(view(device + offset, array, model.device()));
-    offset += aligned(array.bytes());
-  }
-  return inputs;
+  return stagedInputs(arrays, device_staging_.data_ptr<std::uint8_t>(), model.device());
 }
 
 void NmpClassifier::classify(const TrackingGraph& graph, GraphScores& scores) {
+  if (runtime_->replay(graph, scores)) return;
   const auto [detection, detection_edge, track_edge] =
-      checkedOutputs(runtime_->model.forward(runtime_->inputs(graph)), graph);
+      checkedOutputs(runtime_->model.forward(runtime_->inputs(graph)), scoredRows(graph));
   // One copy back (one synchronisation) for all three score vectors.
   const torch::Tensor all =
       torch::cat({detection, detection_edge, track_edge}).to(torch::kCPU, torch::kFloat32);

@@ -13,7 +13,8 @@ std::unique_ptr<Classifier> makePipelineClassifier(const PipelineConfig& config,
 #ifdef OGR3MOT_WITH_TORCH
   return std::make_unique<NmpClassifier>(
       config.model_path, computeDeviceFromName(config.device), config.tracker.window_frames,
-      config.tracker.graph.use_velocity, log, config.cpu_threads);
+      config.tracker.graph.use_velocity, log,
+      NmpClassifierOptions{config.cpu_threads, config.cuda_graphs});
 #else
   (void)log;
   throw ConfigError(

@@ -189,6 +189,7 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   root.read("model_path", config.model_path);
   root.read("device", config.device);
   root.readInRange("cpu_threads", config.cpu_threads, 1, 64);
+  root.read("cuda_graphs", config.cuda_graphs);
   if (config.model_path != previous_model) config.model_path = besideFile(path, config.model_path);
 
   Section validator = root.child("validator");

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "ogr3mot/graph_padding.h"
 #include "ogr3mot/nmp_classifier.h"
 #include "ogr3mot/pipeline_classifier.h"
 #include "ogr3mot/pipeline_config.h"
@@ -134,16 +135,40 @@ PYBIND11_MODULE(ogr3mot_py, m) {
         "model the driver classifier ('oracle': stage one, or 'heuristic') drives the tracker; "
         "with one, the model does (stage two: the tracks the model makes itself).");
 
+  m.def(
+      "pad_graph",
+      [](const py::dict& graph) {
+        const TrackingGraph g = graphFromDict(graph);
+        TrackingGraph padded;
+        padGraph(g, bucketsFor(g), padded);
+        return graphDict(padded);
+      },
+      py::arg("graph"),
+      "The graph's model inputs padded to its CUDA-graph size buckets, as the C++ classifier's "
+      "CUDA-graph path pads them (graph_padding.h).");
+
   py::class_<NmpClassifier>(m, "NmpClassifier")
       .def(py::init([](const std::string& path, const std::string& device,
-                       std::size_t window_frames, bool use_velocity) {
+                       std::size_t window_frames, bool use_velocity, bool cuda_graphs) {
              static StderrLogSink log(LogLevel::kWarn);
+             NmpClassifierOptions options;
+             options.cuda_graphs = cuda_graphs;
              return std::make_unique<NmpClassifier>(path, computeDeviceFromName(device),
-                                                    window_frames, use_velocity, log);
+                                                    window_frames, use_velocity, log, options);
            }),
            py::arg("model"), py::arg("device") = "cpu", py::arg("window_frames") = 3,
-           py::arg("use_velocity") = true)
+           py::arg("use_velocity") = true, py::arg("cuda_graphs") = false)
       .def_property_readonly("compute_device", &NmpClassifier::computeDevice)
+      .def_property_readonly("cuda_graph_stats",
+                             [](const NmpClassifier& classifier) {
+                               const CudaGraphStats stats = classifier.cudaGraphStats();
+                               py::dict out;
+                               out["captured"] = stats.captured;
+                               out["replays"] = stats.replays;
+                               out["eager_runs"] = stats.eager_runs;
+                               out["capture_ms"] = stats.capture_ms;
+                               return out;
+                             })
       .def("classify", [](NmpClassifier& classifier, const py::dict& graph) {
         const TrackingGraph g = graphFromDict(graph);
         const GraphScores scores = classifier.classify(g);

@@ -22,6 +22,19 @@ struct NmpModelInfo {
   std::string weights_sha256;      // of the loaded weights, computed at load
 };
 
+struct NmpClassifierOptions {
+  int cpu_threads = 1;       // libtorch's and BLAS's threads on the CPU (process-wide)
+  bool cuda_graphs = false;  // on CUDA: replay captured CUDA graphs of padded graphs
+};
+
+// What the CUDA-graph path did (all zero without it).
+struct CudaGraphStats {
+  std::size_t captured = 0;    // buckets captured
+  std::size_t replays = 0;     // graphs classified by a replay
+  std::size_t eager_runs = 0;  // graphs that ran eagerly: too large, cache full, capture failed
+  double capture_ms = 0.0;     // time spent capturing, all buckets
+};
+
 // The learned classifier: the TorchScript NMP network of Sec. 3.2 on CUDA or the CPU. On the CPU
 // the graph's arrays go to the model without conversion (from_blob); on CUDA they are packed into
 // one pinned staging buffer and sent with one host->device copy. One forward per frame, one copy
@@ -29,12 +42,14 @@ struct NmpModelInfo {
 // from libtorch's allocators). Loading refuses a model whose feature schema, window length,
 // velocity setting or class list differ from this build and config, or whose weights no longer
 // match their export digest, with a message that says which (a model trained on detectors with
-// and without velocities also runs under a config without them). Needs no PCL: builds on a machine
+// and without velocities also runs under a config without them). With `cuda_graphs` on CUDA, a
+// graph is padded to its size bucket and classified by replaying that bucket's captured CUDA
+// graph (cuda_graph_runner.h), the same scores in one launch. Needs no PCL: builds on a machine
 // with only libtorch (test/device); this header needs no libtorch either.
 class NmpClassifier : public Classifier {
  public:
   NmpClassifier(const std::string& model_path, ComputeDevice device, std::size_t window_frames,
-                bool use_velocity, LogSink& log, int cpu_threads = 1);
+                bool use_velocity, LogSink& log, NmpClassifierOptions options = {});
   ~NmpClassifier() override;
 
   using Classifier::classify;
@@ -44,6 +59,7 @@ class NmpClassifier : public Classifier {
   bool onCuda() const;
   std::string computeDevice() const override;
   std::string weightsDigest() const override { return info_.weights_sha256; }
+  CudaGraphStats cudaGraphStats() const;
 
  private:
   class Runtime;  // the TorchScript module and its staging buffers (libtorch)

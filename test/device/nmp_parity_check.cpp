@@ -1,6 +1,8 @@
-// The C++ NmpClassifier on CUDA and on the CPU against the Python model's scores for the same
-// graphs (a case file from make_parity_case.py), plus the classifier's time per graph on each
-// device. Exit status 0 only when CUDA was used and every score agrees within 1e-5.
+// The C++ NmpClassifier on the CPU, on CUDA and on CUDA with CUDA graphs against the Python
+// model's scores for the same graphs (a case file from make_parity_case.py), plus the classifier's
+// time per graph (median and p99) on each. The CUDA-graph classifier is loaded on the main thread
+// and runs on another (a nodelet's callback thread). Exit status 0 only when CUDA was used, every
+// score agrees within 1e-5 and every graph of the CUDA-graph run was replayed.
 #include <torch/serialize.h>
 
 #include <algorithm>
@@ -9,6 +11,7 @@
 #include <iostream>
 #include <iterator>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "ogr3mot/nmp_classifier.h"
@@ -40,7 +43,12 @@ double maxDifference(const std::vector<float>& got, const torch::Tensor& expecte
   return worst;
 }
 
-double medianMs(ogr3mot::NmpClassifier& classifier, const std::vector<TrackingGraph>& graphs) {
+struct Timing {
+  double median_ms;
+  double p99_ms;
+};
+
+Timing timePerGraph(ogr3mot::NmpClassifier& classifier, const std::vector<TrackingGraph>& graphs) {
   GraphScores scores;
   std::vector<double> times;
   for (const TrackingGraph& graph : graphs) {
@@ -50,8 +58,38 @@ double medianMs(ogr3mot::NmpClassifier& classifier, const std::vector<TrackingGr
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
             .count());
   }
-  std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
-  return times[times.size() / 2];
+  std::sort(times.begin(), times.end());
+  return {times[times.size() / 2], times[std::min(times.size() - 1, times.size() * 99 / 100)]};
+}
+
+// Parity against each reference the case holds, then timing; returns whether the classifier's
+// own device agrees within 1e-5.
+bool check(ogr3mot::NmpClassifier& classifier, const c10::Dict<c10::IValue, c10::IValue>& dict,
+           const std::vector<TrackingGraph>& graphs, const std::string& label) {
+  bool ok = true;
+  for (const std::string reference : {"cpu", "cuda"}) {
+    if (!dict.contains(reference + "/detection")) continue;
+    double worst = 0.0;
+    for (const std::string head : {"detection", "detection_edge", "track_edge"}) {
+      const std::vector<torch::Tensor> expected = tensors(dict, reference + "/" + head);
+      for (std::size_t g = 0; g < graphs.size(); ++g) {
+        const GraphScores scores = classifier.classify(graphs[g]);
+        const std::vector<float>& got = head == "detection"        ? scores.detection
+                                        : head == "detection_edge" ? scores.detection_edge
+                                                                   : scores.track_edge;
+        worst = std::max(worst, maxDifference(got, expected[g]));
+      }
+    }
+    std::cout << label << " vs Python on " << reference << ": max |diff| = " << worst << " over "
+              << graphs.size() << " graphs\n";
+    if (reference == (classifier.onCuda() ? std::string("cuda") : std::string("cpu")))
+      ok = ok && worst <= 1e-5;
+  }
+  timePerGraph(classifier, graphs);  // warm-up pass
+  const Timing timing = timePerGraph(classifier, graphs);
+  std::cout << label << ": median " << timing.median_ms << " ms, p99 " << timing.p99_ms
+            << " ms per graph (copy in, forward, scores back)\n";
+  return ok;
 }
 
 }  // namespace
@@ -86,29 +124,21 @@ int main(int argc, char** argv) {
   bool ok = true;
   for (const auto device : {ogr3mot::ComputeDevice::kCpu, ogr3mot::ComputeDevice::kCuda}) {
     ogr3mot::NmpClassifier classifier(argv[1], device, window, velocity, log);
-    const bool cuda = classifier.onCuda();
-    for (const std::string reference : {"cpu", "cuda"}) {
-      if (!dict.contains(reference + "/detection")) continue;
-      double worst = 0.0;
-      for (const std::string head : {"detection", "detection_edge", "track_edge"}) {
-        const std::vector<torch::Tensor> expected = tensors(dict, reference + "/" + head);
-        for (std::size_t g = 0; g < graphs.size(); ++g) {
-          const GraphScores scores = classifier.classify(graphs[g]);
-          const std::vector<float>& got = head == "detection"        ? scores.detection
-                                          : head == "detection_edge" ? scores.detection_edge
-                                                                     : scores.track_edge;
-          worst = std::max(worst, maxDifference(got, expected[g]));
-        }
-      }
-      std::cout << "C++ NmpClassifier on " << classifier.computeDevice() << " vs Python on "
-                << reference << ": max |diff| = " << worst << " over " << graphs.size()
-                << " graphs\n";
-      if (reference == (cuda ? std::string("cuda") : std::string("cpu"))) ok = ok && worst <= 1e-5;
-    }
-    medianMs(classifier, graphs);  // warm-up pass
-    std::cout << "C++ NmpClassifier on " << classifier.computeDevice() << ": median "
-              << medianMs(classifier, graphs) << " ms per graph (copy in, forward, scores back)\n";
-    if (device == ogr3mot::ComputeDevice::kCuda) ok = ok && cuda;
+    ok =
+        check(classifier, dict, graphs, "C++ NmpClassifier on " + classifier.computeDevice()) && ok;
+    if (device == ogr3mot::ComputeDevice::kCuda) ok = ok && classifier.onCuda();
   }
+  ogr3mot::NmpClassifierOptions with_graphs;
+  with_graphs.cuda_graphs = true;
+  ogr3mot::NmpClassifier replayed(argv[1], ogr3mot::ComputeDevice::kCuda, window, velocity, log,
+                                  with_graphs);
+  bool replayed_ok = false;
+  std::thread([&] {
+    replayed_ok = check(replayed, dict, graphs, "C++ NmpClassifier with CUDA graphs");
+  }).join();
+  const ogr3mot::CudaGraphStats stats = replayed.cudaGraphStats();
+  std::cout << "CUDA graphs: " << stats.captured << " buckets captured in " << stats.capture_ms
+            << " ms, " << stats.replays << " replays, " << stats.eager_runs << " eager runs\n";
+  ok = ok && replayed_ok && stats.replays > 0 && stats.eager_runs == 0;
   return ok ? 0 : 1;
 }

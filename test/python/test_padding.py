@@ -1,12 +1,13 @@
 """Padding a graph to CUDA-graph buckets cannot change a real score: both shipped models give the
 unpadded scores on padded graphs (on the CPU; the GPU benchmark, scripts/benchmark_cuda_graphs.py,
-replays the same padded inputs)."""
+replays the same padded inputs). The C++ classifier's CUDA-graph path pads exactly as the Python
+tools do."""
 from __future__ import annotations
 
 import pytest
 import torch
 from conftest import REPO_ROOT
-from ogr3mot_tools.nmp import graph_tensors
+from ogr3mot_tools.nmp import MODEL_INPUTS, graph_tensors
 from ogr3mot_tools.padding import bucket_of, buckets_for, padded, real_rows
 from ogr3mot_tools.sequence import write_sequence
 from ogr3mot_tools.synthetic import SceneConfig, generate_scene
@@ -38,6 +39,51 @@ def test_padded_graphs_give_the_unpadded_scores(model_name, tmp_path) -> None:
                 if plain.numel():
                     worst = max(worst, float((plain - from_padded).abs().max()))
     assert worst <= 1e-5, worst
+
+
+@pytest.mark.parametrize("model_name", ["kitti.pt", "synthetic.pt"])
+def test_the_cpp_padding_is_the_python_padding_and_keeps_the_cpp_scores(model_name, tmp_path) -> None:
+    import ogr3mot_py
+
+    path = tmp_path / "scene.json"
+    write_sequence(generate_scene("pad", 654, SceneConfig(duration_s=4.0, objects=20)), path)
+    graphs = ogr3mot_py.generate_graphs(str(path), str(CONFIG))[::4]
+    info = torch.jit.load(str(REPO_ROOT / "models" / model_name))
+    window, velocity = int(info.window_frames), bool(info.use_velocity)
+    classifier = ogr3mot_py.NmpClassifier(str(REPO_ROOT / "models" / model_name), "cpu", window, velocity)
+    worst = 0.0
+    for graph in graphs:
+        inputs = graph_tensors(graph)
+        from_cpp = ogr3mot_py.pad_graph(graph)
+        for name, expected in zip(MODEL_INPUTS, padded(inputs, buckets_for(inputs))):
+            assert torch.equal(torch.as_tensor(from_cpp[name]), expected), name
+        plain, grown = classifier.classify(graph), classifier.classify(from_cpp)
+        for head, rows in zip(("detection", "detection_edge", "track_edge"), (0, 2, 3)):
+            real = grown[head][:inputs[rows].size(0)]
+            assert real.shape == plain[head].shape
+            if real.size:
+                worst = max(worst, float(abs(real - plain[head]).max()))
+    assert worst <= 1e-5, worst
+
+
+def test_cuda_graphs_give_the_eager_scores_and_fall_back_without_a_gpu(tmp_path) -> None:
+    import ogr3mot_py
+
+    path = tmp_path / "scene.json"
+    write_sequence(generate_scene("pad", 987, SceneConfig(duration_s=2.0, objects=10)), path)
+    graph = ogr3mot_py.generate_graphs(str(path), str(CONFIG))[-1]
+    model = str(REPO_ROOT / "models" / "synthetic.pt")
+    plain = ogr3mot_py.NmpClassifier(model, "cpu").classify(graph)
+    requested = ogr3mot_py.NmpClassifier(model, "cuda", cuda_graphs=True)
+    scores = requested.classify(graph)
+    for head in ("detection", "detection_edge", "track_edge"):
+        assert scores[head].shape == plain[head].shape
+        assert abs(scores[head] - plain[head]).max(initial=0.0) <= 1e-5
+    stats = requested.cuda_graph_stats
+    if requested.compute_device == "cpu":  # no GPU (CI): eager on the CPU, nothing captured
+        assert stats == {"captured": 0, "replays": 0, "eager_runs": 0, "capture_ms": 0.0}
+    else:
+        assert (stats["captured"], stats["replays"], stats["eager_runs"]) == (1, 1, 0)
 
 
 def test_a_graph_larger_than_its_buckets_is_refused() -> None:
