@@ -76,37 +76,57 @@ std::unique_ptr<CudaGraphRunner::Captured> CudaGraphRunner::capture(const Tracki
   return captured;
 }
 
-bool CudaGraphRunner::classify(const TrackingGraph& graph, GraphScores& scores) {
-  const GraphBuckets buckets = bucketsFor(graph);
-  auto found = captured_.find(buckets);
-  if (found == captured_.end()) {
-    const bool too_large = *std::max_element(buckets.begin(), buckets.end()) > kMaxBucketRows;
-    if (too_large || captured_.size() >= kMaxGraphs || failed_.count(buckets) > 0) {
-      ++stats_.eager_runs;
-      return false;
-    }
+CudaGraphRunner::Captured* CudaGraphRunner::capturedFor(const TrackingGraph& graph,
+                                                        const GraphBuckets& buckets) {
+  const auto found = captured_.find(buckets);
+  if (found != captured_.end()) {
     padGraph(graph, buckets, padded_);
-    const auto start = std::chrono::steady_clock::now();
-    try {
-      found = captured_.emplace(buckets, capture(padded_, buckets)).first;
-    } catch (const std::exception& error) {
-      failed_.insert(buckets);
-      log_.log(LogLevel::kWarn, "CUDA graph capture failed for a bucket of " + describe(buckets) +
-                                    "; graphs of this size run eagerly: " + error.what());
-      ++stats_.eager_runs;
-      return false;
+    return found->second.get();
+  }
+  if (failed_.count(buckets) > 0) return nullptr;
+  const bool too_large = *std::max_element(buckets.begin(), buckets.end()) > kMaxBucketRows;
+  if (too_large || captured_.size() >= kMaxGraphs) {
+    bool& warned = too_large ? warned_too_large_ : warned_cache_full_;
+    if (!warned) {
+      log_.log(LogLevel::kWarn,
+               "a graph of " + describe(buckets) + " runs eagerly: " +
+                   (too_large ? "larger than the largest CUDA-graph bucket (" +
+                                    std::to_string(kMaxBucketRows) + " rows)"
+                              : "all " + std::to_string(kMaxGraphs) + " CUDA graphs are in use") +
+                   "; such graphs are counted, not logged again");
+      warned = true;
     }
+    return nullptr;
+  }
+  padGraph(graph, buckets, padded_);
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    Captured* captured = captured_.emplace(buckets, capture(padded_, buckets)).first->second.get();
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     stats_.capture_ms += ms;
     ++stats_.captured;
     log_.log(LogLevel::kInfo, "captured a CUDA graph for " + describe(buckets) + " in " +
-                                  std::to_string(ms) + " ms (" + std::to_string(captured_.size()) +
-                                  " of " + std::to_string(kMaxGraphs) + ")");
-  } else {
-    padGraph(graph, buckets, padded_);
+                                  std::to_string(static_cast<int>(ms)) + " ms (" +
+                                  std::to_string(captured_.size()) + " of " +
+                                  std::to_string(kMaxGraphs) + ")");
+    return captured;
+  } catch (const std::exception& error) {
+    failed_.insert(buckets);
+    log_.log(LogLevel::kWarn, "CUDA graph capture failed for a bucket of " + describe(buckets) +
+                                  "; graphs of this size run eagerly: " + error.what());
+    return nullptr;
   }
-  Captured& captured = *found->second;
+}
+
+bool CudaGraphRunner::classify(const TrackingGraph& graph, GraphScores& scores) {
+  const GraphBuckets buckets = bucketsFor(graph);
+  Captured* found = capturedFor(graph, buckets);
+  if (found == nullptr) {
+    ++stats_.eager_runs;
+    return false;
+  }
+  Captured& captured = *found;
   stage(inputArrays(padded_), captured.host_in.data_ptr<std::uint8_t>());
   {
     const c10::cuda::CUDAStreamGuard on_stream(stream_);

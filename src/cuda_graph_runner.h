@@ -20,8 +20,8 @@ namespace ogr3mot {
 // back are one replay. A bucket is captured on its first graph, on the calling thread (capture
 // mode thread-local, so other threads' CUDA work goes on); all buckets share one memory pool.
 // A graph runs eagerly instead (classify() returns false; counted) when a bucket would exceed
-// kMaxBucketRows, when kMaxGraphs buckets are held, or when its bucket's capture failed (logged
-// once per bucket).
+// kMaxBucketRows or kMaxGraphs buckets are held (each logged the first time) or when its
+// bucket's capture failed (logged once per bucket).
 class CudaGraphRunner {
  public:
   static constexpr std::size_t kMaxGraphs = 32;
@@ -35,6 +35,9 @@ class CudaGraphRunner {
 
  private:
   struct Captured;
+  // The bucket's captured graph, capturing it on first use, with `graph` padded into padded_;
+  // nullptr: run eagerly.
+  Captured* capturedFor(const TrackingGraph& graph, const GraphBuckets& buckets);
   std::unique_ptr<Captured> capture(const TrackingGraph& padded, const GraphBuckets& buckets);
 
   TorchModel& model_;
@@ -44,6 +47,8 @@ class CudaGraphRunner {
   std::map<GraphBuckets, std::unique_ptr<Captured>> captured_;
   std::set<GraphBuckets> failed_;
   TrackingGraph padded_;  // reused: no allocation per frame once every bucket is captured
+  bool warned_too_large_ = false;
+  bool warned_cache_full_ = false;
   CudaGraphStats stats_;
 };
 

@@ -1,8 +1,11 @@
 // The C++ NmpClassifier on the CPU, on CUDA and on CUDA with CUDA graphs against the Python
 // model's scores for the same graphs (a case file from make_parity_case.py), plus the classifier's
 // time per graph (median and p99) on each. The CUDA-graph classifier is loaded on the main thread
-// and runs on another (a nodelet's callback thread). Exit status 0 only when CUDA was used, every
-// score agrees within 1e-5 and every graph of the CUDA-graph run was replayed.
+// and runs on another (a nodelet's callback thread); the GPU memory it takes and its growth over
+// 10,000 further frames are printed. Exit status 0 only when CUDA was used, every score agrees
+// within 1e-5, every graph of the CUDA-graph run was replayed and the memory did not grow.
+#include <c10/cuda/CUDACachingAllocator.h>
+#include <cuda_runtime_api.h>
 #include <torch/serialize.h>
 
 #include <algorithm>
@@ -92,6 +95,14 @@ bool check(ogr3mot::NmpClassifier& classifier, const c10::Dict<c10::IValue, c10:
   return ok;
 }
 
+// Device memory in use (all processes' allocations and the caching allocator's reserve).
+double usedGpuMiB() {
+  std::size_t free = 0;
+  std::size_t total = 0;
+  cudaMemGetInfo(&free, &total);
+  return static_cast<double>(total - free) / (1 << 20);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -128,17 +139,31 @@ int main(int argc, char** argv) {
         check(classifier, dict, graphs, "C++ NmpClassifier on " + classifier.computeDevice()) && ok;
     if (device == ogr3mot::ComputeDevice::kCuda) ok = ok && classifier.onCuda();
   }
+  c10::cuda::CUDACachingAllocator::emptyCache();  // the eager classifiers' cached blocks
+  const double before_load = usedGpuMiB();
   ogr3mot::NmpClassifierOptions with_graphs;
   with_graphs.cuda_graphs = true;
   ogr3mot::NmpClassifier replayed(argv[1], ogr3mot::ComputeDevice::kCuda, window, velocity, log,
                                   with_graphs);
   bool replayed_ok = false;
+  double after_warm_up = 0.0;
+  double after_run = 0.0;
   std::thread([&] {
     replayed_ok = check(replayed, dict, graphs, "C++ NmpClassifier with CUDA graphs");
+    after_warm_up = usedGpuMiB();
+    GraphScores scores;
+    for (std::size_t frame = 0; frame < 10000; ++frame)
+      replayed.classify(graphs[frame % graphs.size()], scores);
+    after_run = usedGpuMiB();
   }).join();
   const ogr3mot::CudaGraphStats stats = replayed.cudaGraphStats();
   std::cout << "CUDA graphs: " << stats.captured << " buckets captured in " << stats.capture_ms
-            << " ms, " << stats.replays << " replays, " << stats.eager_runs << " eager runs\n";
-  ok = ok && replayed_ok && stats.replays > 0 && stats.eager_runs == 0;
+            << " ms, " << stats.replays << " replays, " << stats.eager_runs << " eager runs\n"
+            << "GPU memory used: " << before_load << " MiB before loading, " << after_warm_up
+            << " MiB after every bucket's capture (+" << after_warm_up - before_load << "), "
+            << after_run << " MiB after 10,000 more frames (growth " << after_run - after_warm_up
+            << " MiB)\n";
+  ok =
+      ok && replayed_ok && stats.replays > 0 && stats.eager_runs == 0 && after_run <= after_warm_up;
   return ok ? 0 : 1;
 }
