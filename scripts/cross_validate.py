@@ -22,6 +22,7 @@ another tracking config):
 Everything after -- goes to train.py. Needs the bindings (ogr3mot_py) on PYTHONPATH."""
 import argparse
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -49,7 +50,11 @@ def write_fold_splits(splits_file: Path, train_split: str, folds: int) -> List[s
         splits[f"cv{folds}_{k}_heldout"] = held_out
         splits[f"cv{folds}_{k}_train"] = [s for s in scenes if s not in held_out]
         names.append(f"cv{folds}_{k}_heldout")
-    splits_file.write_text(json.dumps(splits, indent=1))
+    text = json.dumps(splits, indent=1)
+    if splits_file.read_text() != text:  # atomically: other runs and the devkit may be reading it
+        partial = splits_file.with_name(f".{splits_file.name}.{os.getpid()}")
+        partial.write_text(text)
+        os.replace(partial, splits_file)
     return names
 
 
