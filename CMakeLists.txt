@@ -62,11 +62,14 @@ ogr3mot_component(PYTHON "the Python bindings used by training (pybind11)"
 if(OGR3MOT_WITH_ROS)
   find_package(vision_msgs QUIET)
   find_package(jsk_recognition_msgs QUIET)
+  find_package(autoware_msgs QUIET)
 endif()
 ogr3mot_component(VISION_MSGS "the vision_msgs/Detection3DArray adapter nodelet (vision_msgs 0.0.x)"
                   OGR3MOT_WITH_ROS vision_msgs_FOUND)
 ogr3mot_component(JSK "the jsk_recognition_msgs/BoundingBoxArray adapter nodelets (in and out)"
                   OGR3MOT_WITH_ROS jsk_recognition_msgs_FOUND)
+ogr3mot_component(AUTOWARE "the autoware_msgs/DetectedObjectArray adapter nodelets (Autoware.AI 1.14, in and out)"
+                  OGR3MOT_WITH_ROS autoware_msgs_FOUND)
 set(OGR3MOT_WITH_CUDA OFF)
 if(OGR3MOT_WITH_TORCH AND (TARGET torch_cuda OR TORCH_CUDA_LIBRARIES))
   set(OGR3MOT_WITH_CUDA ON)
@@ -257,6 +260,12 @@ if(OGR3MOT_WITH_ROS)
     ogr3mot_adapter_library(ogr3mot_jsk_adapters jsk_recognition_msgs
       nodelets/jsk_boxes_converter.cpp nodelets/jsk_track_boxes.cpp nodelets/jsk_nodelets.cpp)
     list(APPEND ogr3mot_installed ogr3mot_jsk_adapters)
+  endif()
+  if(OGR3MOT_WITH_AUTOWARE)
+    ogr3mot_adapter_library(ogr3mot_autoware_adapters autoware_msgs
+      nodelets/autoware_objects_converter.cpp nodelets/autoware_track_objects.cpp
+      nodelets/autoware_nodelets.cpp)
+    list(APPEND ogr3mot_installed ogr3mot_autoware_adapters)
   endif()
 
   add_executable(ogr3mot_tracker_node nodelets/tracker_node.cpp)

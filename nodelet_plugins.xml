@@ -35,4 +35,15 @@
       <description>Tracks to jsk_recognition_msgs/BoundingBoxArray (value = score, label = class index).</description>
     </class>
   </library>
+  <!-- Built only where autoware_msgs is found (CMake component AUTOWARE). -->
+  <library path="lib/libogr3mot_autoware_adapters">
+    <class name="ogr3mot/AutowareObjectsAdapterNodelet" type="ogr3mot::ros::AutowareObjectsAdapterNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>autoware_msgs/DetectedObjectArray (Autoware.AI 1.14) to ogr3mot detections, classes by a label map.</description>
+    </class>
+    <class name="ogr3mot/AutowareTrackObjectsNodelet" type="ogr3mot::ros::AutowareTrackObjectsNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>Tracks to autoware_msgs/DetectedObjectArray (id, label, score, velocity) for Autoware.AI planners.</description>
+    </class>
+  </library>
 </class_libraries>

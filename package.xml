@@ -38,6 +38,7 @@
        that catkin builds one of the same workspace first). -->
   <build_depend>vision_msgs</build_depend>
   <build_depend>jsk_recognition_msgs</build_depend>
+  <build_depend>autoware_msgs</build_depend>
   <build_depend>message_generation</build_depend>
   <build_export_depend>message_runtime</build_export_depend>
   <exec_depend>message_runtime</exec_depend>

@@ -1,7 +1,6 @@
 #include "jsk_boxes_converter.h"
 
-#include <algorithm>
-#include <cmath>
+#include "score_clamp.h"
 
 namespace ogr3mot::ros {
 
@@ -17,10 +16,7 @@ void JskBoxesConverter::convert(const Input& input, const LabelMap& labels, Adap
     converted.size = box.dimensions;
     converted.has_velocity = false;
     converted.label = std::string(className(*object_class));
-    converted.score = std::clamp(box.value, 0.0F, 1.0F);  // NaN stays NaN: the tracker rejects it
-    if (converted.score != box.value && !std::isnan(box.value)) {
-      counts.count("changed: value clamped to [0, 1]");
-    }
+    converted.score = clampedScore(box.value, "value", counts);
     out.detections.push_back(std::move(converted));
   }
 }

@@ -91,6 +91,10 @@ if(OGR3MOT_WITH_JSK)
   ogr3mot_adapter_rostest(test_jsk_adapters_ros ros/jsk_adapters.test ros/test_jsk_adapters.cpp
     jsk_recognition_msgs ogr3mot_jsk_adapters)
 endif()
+if(OGR3MOT_WITH_AUTOWARE)
+  ogr3mot_adapter_rostest(test_autoware_adapters_ros ros/autoware_adapters.test
+    ros/test_autoware_adapters.cpp autoware_msgs ogr3mot_autoware_adapters)
+endif()
 
 if(OGR3MOT_WITH_TORCH)  # its fault case runs a TorchScript model
   add_rostest_gtest(test_tracker_pipeline_ros ros/tracker_pipeline.test ros/test_tracker_pipeline.cpp)

@@ -1,17 +1,21 @@
 #pragma once
 
 // What the adapter rostests share: collecting messages of any type, an adapter's counts from
-// /diagnostics, and whether a line reached /rosout.
+// /diagnostics, whether a line reached /rosout, and the probes and tracks of input and output
+// adapter tests.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
 
+#include <boost/make_shared.hpp>
+#include <cmath>
 #include <map>
 #include <mutex>
 #include <string>
 #include <vector>
 
 #include "../../nodelets/messages.h"
+#include "ros_test_support.h"
 
 namespace ogr3mot::test {
 
@@ -72,5 +76,67 @@ struct InputAdapterProbe {
   ::ros::Subscriber output, diagnostics_sub, rosout;
   ::ros::Publisher input;
 };
+
+// What a track output adapter test watches: its output on `output_topic`; tracks published on
+// /tracks.
+template <typename Output>
+struct TrackOutputProbe {
+  explicit TrackOutputProbe(const std::string& output_topic) {
+    ::ros::NodeHandle nh;
+    output = nh.subscribe(output_topic, 10, &decltype(received)::on, &received);
+    input = nh.advertise<ogr3mot::Track3DArray>("/tracks", 10);
+  }
+  // The output for `tracks` once both ends are connected; nullptr if none came in time.
+  typename Output::ConstPtr roundTrip(const ogr3mot::Track3DArray::ConstPtr& tracks) {
+    if (!waitFor([&] { return input.getNumSubscribers() > 0 && output.getNumPublishers() > 0; },
+                 30.0)) {
+      return nullptr;
+    }
+    input.publish(tracks);
+    if (!waitFor([&] { return !received.all().empty(); }, 10.0)) return nullptr;
+    return received.all().front();
+  }
+
+  Received<Output> received;
+  ::ros::Subscriber output;
+  ::ros::Publisher input;
+};
+
+inline geometry_msgs::Pose yawedPose(double x, double y, double z, double yaw) {
+  geometry_msgs::Pose p;
+  p.position.x = x;
+  p.position.y = y;
+  p.position.z = z;
+  p.orientation.z = std::sin(yaw / 2.0);
+  p.orientation.w = std::cos(yaw / 2.0);
+  return p;
+}
+
+// Two tracks in `frame` for the output adapters: a pedestrian (id 17, one detection so far) and
+// a truck (id 18, five), length != width, yaw -1.2 rad, a non-zero velocity and covariance.
+inline ogr3mot::Track3DArray::Ptr walkerAndTruck(const std::string& frame) {
+  auto tracks = boost::make_shared<ogr3mot::Track3DArray>();
+  tracks->header.stamp = ::ros::Time(7.5);
+  tracks->header.frame_id = frame;
+  ogr3mot::Track3D walker;
+  walker.id = 17;
+  walker.label = "pedestrian";
+  walker.tracking_score = 0.65F;
+  walker.pose = yawedPose(3.0, -3.5, 0.9, -1.2);
+  walker.size.x = 0.8;
+  walker.size.y = 0.6;
+  walker.size.z = 1.75;
+  walker.velocity.x = 1.1;
+  walker.velocity.y = 0.4;
+  walker.hits = 1;
+  walker.position_covariance = {0.25, 0, 0, 0, 0.36, 0, 0, 0, 0.01};
+  ogr3mot::Track3D truck = walker;
+  truck.id = 18;
+  truck.label = "truck";
+  truck.tracking_score = 0.9F;
+  truck.hits = 5;
+  tracks->tracks = {walker, truck};
+  return tracks;
+}
 
 }  // namespace ogr3mot::test

@@ -6,7 +6,6 @@
 #include <ros/ros.h>
 
 #include <boost/make_shared.hpp>
-#include <cmath>
 #include <string>
 
 #include "../../nodelets/messages.h"
@@ -17,7 +16,6 @@ namespace {
 
 using ogr3mot::test::latestStatus;
 using ogr3mot::test::logged;
-using ogr3mot::test::Received;
 using ogr3mot::test::waitFor;
 
 // jsk_recognition_msgs as released for ROS Noetic: the value in the roslisp code generated from
@@ -25,19 +23,9 @@ using ogr3mot::test::waitFor;
 // space); genmsg computes the same from test/msgs/jsk_recognition_msgs.
 constexpr const char* kNoeticBoundingBoxArrayMd5 = "c8f4a8bb1acd18ce778d183912bb472d";
 
-geometry_msgs::Pose pose(double x, double yaw) {
-  geometry_msgs::Pose p;
-  p.position.x = x;
-  p.position.y = 2.5;
-  p.position.z = 0.8;
-  p.orientation.z = std::sin(yaw / 2.0);
-  p.orientation.w = std::cos(yaw / 2.0);
-  return p;
-}
-
 jsk_recognition_msgs::BoundingBox box(double x, std::uint32_t label, float value) {
   jsk_recognition_msgs::BoundingBox b;
-  b.pose = pose(x, 0.7);
+  b.pose = ogr3mot::test::yawedPose(x, 2.5, 0.8, 0.7);
   b.dimensions.x = 4.6;  // length
   b.dimensions.y = 1.9;
   b.dimensions.z = 1.55;
@@ -94,40 +82,19 @@ TEST(JskAdapters, BoxesInAreConvertedFieldByFieldAndWhatCannotBeIsCounted) {
 }
 
 TEST(JskAdapters, TracksOutCarryClassIndexAndScore) {
-  ros::NodeHandle nh;
-  Received<jsk_recognition_msgs::BoundingBoxArray> boxes;
-  ros::Subscriber out = nh.subscribe("/track_boxes", 10, &decltype(boxes)::on, &boxes);
-  ros::Publisher in = nh.advertise<ogr3mot::Track3DArray>("/tracks", 10);
-  ASSERT_TRUE(
-      waitFor([&] { return in.getNumSubscribers() > 0 && out.getNumPublishers() > 0; }, 30.0));
-
-  auto tracks = boost::make_shared<ogr3mot::Track3DArray>();
-  tracks->header.stamp = ros::Time(7.5);
-  tracks->header.frame_id = "odom";
-  ogr3mot::Track3D walker;
-  walker.id = 17;
-  walker.label = "pedestrian";
-  walker.tracking_score = 0.65F;
-  walker.pose = pose(3.0, -1.2);
-  walker.size.x = 0.8;
-  walker.size.y = 0.6;
-  walker.size.z = 1.75;
-  ogr3mot::Track3D truck = walker;
-  truck.label = "truck";
-  truck.tracking_score = 0.9F;
-  tracks->tracks = {walker, truck};
-  in.publish(tracks);
-
-  ASSERT_TRUE(waitFor([&] { return !boxes.all().empty(); }, 10.0));
-  const jsk_recognition_msgs::BoundingBoxArray& result = *boxes.all().front();
+  ogr3mot::test::TrackOutputProbe<jsk_recognition_msgs::BoundingBoxArray> probe("/track_boxes");
+  const ogr3mot::Track3DArray::Ptr tracks = ogr3mot::test::walkerAndTruck("odom");
+  const auto received = probe.roundTrip(tracks);
+  ASSERT_TRUE(received);
+  const jsk_recognition_msgs::BoundingBoxArray& result = *received;
   EXPECT_EQ(result.header.frame_id, "odom");
   EXPECT_EQ(result.header.stamp, tracks->header.stamp);
   ASSERT_EQ(result.boxes.size(), 2U);
   EXPECT_EQ(result.boxes[0].label, 4U);  // pedestrian (ogr3mot/object_class.h order)
   EXPECT_EQ(result.boxes[1].label, 6U);  // truck
   EXPECT_FLOAT_EQ(result.boxes[0].value, 0.65F);
-  EXPECT_EQ(result.boxes[0].pose, walker.pose);
-  EXPECT_EQ(result.boxes[0].dimensions, walker.size);
+  EXPECT_EQ(result.boxes[0].pose, tracks->tracks[0].pose);
+  EXPECT_EQ(result.boxes[0].dimensions, tracks->tracks[0].size);
   EXPECT_EQ(result.boxes[0].header.frame_id, "odom");
 }
 

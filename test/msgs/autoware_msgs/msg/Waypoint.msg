@@ -1,0 +1,14 @@
+int32 gid
+int32 lid
+geometry_msgs/PoseStamped pose
+geometry_msgs/TwistStamped twist
+DTLane dtlane
+int32 change_flag
+WaypointState wpstate
+uint32 lane_id
+uint32 left_lane_id
+uint32 right_lane_id
+uint32 stop_line_id
+float32 cost
+float32 time_cost
+uint32 direction
