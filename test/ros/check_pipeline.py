@@ -24,8 +24,11 @@ def main() -> int:
     deadline = time.time() + 60.0
     while not (ready and publisher.get_num_connections()) and time.time() < deadline:
         time.sleep(0.1)
+    # Frames in lockstep, each waiting up to 3 s for its answer: the tracker may drop a frame
+    # (counted: the newest waiting frame wins, a frame whose transform is late goes), so the check
+    # asks for 3 answers of up to 8 frames, not for every frame.
     start = rospy.Time.now()
-    for k in range(4):
+    for k in range(8):
         message = Detection3DArray()
         message.header.stamp = start + rospy.Duration(0.5 * k)
         message.header.frame_id = "odom"
@@ -34,13 +37,16 @@ def main() -> int:
         detection.pose.orientation.w = 1.0
         detection.size.x, detection.size.y, detection.size.z = 4.5, 1.9, 1.6
         message.detections.append(detection)
+        answered = len(answers)
         publisher.publish(message)
-        time.sleep(0.2)
-    while len(answers) < 4 and time.time() < deadline:
-        time.sleep(0.1)
+        frame_deadline = min(deadline, time.time() + 3.0)
+        while len(answers) == answered and time.time() < frame_deadline:
+            time.sleep(0.05)
+        if len(answers) >= 3:
+            break
     tracked = [t for answer in answers for t in answer.tracks if t.label == "car"]
-    print(f"{len(answers)} answers, {len(tracked)} car tracks")
-    return 0 if len(answers) == 4 and tracked else 1
+    print(f"{k + 1} frames, {len(answers)} answers, {len(tracked)} car tracks")
+    return 0 if len(answers) >= 3 and tracked else 1
 
 
 if __name__ == "__main__":
