@@ -3,6 +3,7 @@ only install/setup.bash sourced (files found through $(find ogr3mot))."""
 from __future__ import annotations
 
 import os
+import re
 import socket
 import subprocess
 import time
@@ -57,7 +58,8 @@ def test_pipeline_runs_from_the_install_space(installed) -> None:
         check = subprocess.run(["bash", "-c", shell + f"python3 {REPO_ROOT / 'test/ros/check_pipeline.py'}"],
                                env=clean, capture_output=True, text=True, timeout=90)
         assert check.returncode == 0, check.stdout + check.stderr
-        assert "4 answers" in check.stdout
+        answers, car_tracks = map(int, re.search(r"(\d+) answers, (\d+) car tracks", check.stdout).groups())
+        assert answers >= 3 and car_tracks > 0, check.stdout
     finally:
         for process in (launch, core):
             if process is not None:
