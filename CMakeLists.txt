@@ -44,6 +44,9 @@ find_package(Eigen3 QUIET)
 find_package(PCL QUIET COMPONENTS common kdtree search)
 find_package(nlohmann_json 3 QUIET)
 find_package(yaml-cpp QUIET)
+# The graph builder compiles FLANN's header-only KD-tree into the core, and those headers call
+# LZ4 (PCL links it only through FLANN's pkg-config file, which not every machine has).
+find_library(OGR3MOT_LZ4_LIBRARY NAMES lz4)
 find_package(Threads REQUIRED)
 # Debian's libtorch-dev by default; any other libtorch through -DTorch_DIR=<prefix>/share/cmake/Torch.
 find_package(Torch QUIET)
@@ -52,8 +55,8 @@ find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs videoio)
 find_package(Python3 QUIET COMPONENTS Interpreter Development)
 find_package(pybind11 CONFIG QUIET)
 
-ogr3mot_component(CORE "the tracker core and the offline CLI (Eigen, PCL, yaml-cpp, nlohmann_json)"
-                  Eigen3_FOUND PCL_FOUND nlohmann_json_FOUND yaml-cpp_FOUND)
+ogr3mot_component(CORE "the tracker core and the offline CLI (Eigen, PCL, LZ4, yaml-cpp, nlohmann_json)"
+                  Eigen3_FOUND PCL_FOUND nlohmann_json_FOUND yaml-cpp_FOUND OGR3MOT_LZ4_LIBRARY)
 ogr3mot_component(TORCH "the NMP classifier (libtorch, OpenSSL's libcrypto)" Torch_FOUND OPENSSL_FOUND)
 ogr3mot_component(BEV "bird's-eye views (OpenCV)" OGR3MOT_WITH_CORE OpenCV_FOUND)
 ogr3mot_component(PYTHON "the Python bindings used by training (pybind11)"
@@ -155,7 +158,7 @@ if(OGR3MOT_WITH_CORE)
   # Public headers need Eigen; PCL, yaml-cpp and the JSON library stay inside the implementation.
   target_include_directories(ogr3mot_core PUBLIC ${EIGEN3_INCLUDE_DIR} PRIVATE ${PCL_INCLUDE_DIRS})
   target_link_libraries(ogr3mot_core PUBLIC ogr3mot_base
-    PRIVATE ${PCL_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json)
+    PRIVATE ${PCL_LIBRARIES} ${OGR3MOT_LZ4_LIBRARY} yaml-cpp nlohmann_json::nlohmann_json)
   target_compile_options(ogr3mot_core PRIVATE -Wall -Wextra)
   list(APPEND ogr3mot_installed ogr3mot_core)
 endif()

@@ -31,6 +31,7 @@
   <depend>roslib</depend>
   <depend>eigen</depend>
   <depend>libpcl-all-dev</depend>
+  <depend>liblz4-dev</depend>
   <depend>nlohmann-json-dev</depend>
   <depend>libtorch-dev</depend>
 

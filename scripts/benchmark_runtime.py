@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 import platform
+import shutil
 import statistics
 import subprocess
 import sys
@@ -52,6 +53,8 @@ def main() -> int:
     parser.add_argument("--repeat", type=int, default=5,
                         help="runs over the same data; the table shows each stage's median")
     parser.add_argument("--json", type=Path, default=None, help="also write the numbers as JSON")
+    parser.add_argument("--results", type=Path, default=None,
+                        help="also keep the last run's tracking results (nuScenes JSON)")
     args = parser.parse_args()
     binary = args.binary or workspace_binary("ogr3mot_track")
 
@@ -81,25 +84,28 @@ def main() -> int:
                             "--jobs", "1", "--quiet", "--output", str(Path(tmp) / "results.json"),
                             "--timing", str(timing_path), *map(str, files)], check=True, stderr=subprocess.DEVNULL)
             runs.append(json.loads(timing_path.read_text()))
+        if args.results:
+            shutil.copyfile(Path(tmp) / "results.json", args.results)
         timing = {key: statistics.median(run[key] for run in runs) for key in runs[0]}
 
-    rows = [("Complete", timing["complete_ms_per_frame"]),
-            (f"classification ({args.classifier})", timing["classify_ms_per_frame"]),
-            ("Graph generation", timing["graph_build_ms_per_frame"]),
-            ("Post-processing", timing["update_ms_per_frame"]),
-            ("Graph generation + post-processing",
-             timing["graph_build_ms_per_frame"] + timing["update_ms_per_frame"])]
+    where = f", NMP on {args.device}" if args.classifier == "nmp" else ""
+    rows = [("Complete", "complete"), (f"classification ({args.classifier})", "classify"),
+            ("Graph generation", "graph_build"), ("Post-processing", "update")]
     print(f"{len(files)} scenes, {frames} frames, {detections / frames:.1f} detections per frame, "
-          f"one core of {cpu_name()}, median of {args.repeat} runs")
+          f"one core of {cpu_name()}{where}, median of {args.repeat} runs")
     print(f"graph per frame: {timing['detection_nodes_per_frame']:.0f} detection nodes, "
           f"{timing['track_nodes_per_frame']:.0f} track nodes, {timing['detection_edges_per_frame']:.0f} detection "
           f"edges, {timing['track_edges_per_frame']:.0f} track edges")
-    print("| module | latency (ms) | fps |\n|---|---|---|")
-    for name, ms in rows:
-        print(f"| {name} | {ms:.3f} | {1000.0 / ms:.0f} |" if ms > 0 else f"| {name} | {ms:.3f} | - |")
+    print("| module | latency (ms) | p50 (ms) | p99 (ms) | fps |\n|---|---|---|---|---|")
+    for name, key in rows:
+        ms = timing[f"{key}_ms_per_frame"]
+        fps = f"{1000.0 / ms:.0f}" if ms > 0 else "-"
+        print(f"| {name} | {ms:.3f} | {timing[f'{key}_ms_p50']:.3f} | {timing[f'{key}_ms_p99']:.3f} | {fps} |")
+    both = timing["graph_build_ms_per_frame"] + timing["update_ms_per_frame"]
+    print(f"| Graph generation + post-processing | {both:.3f} | | | {1000.0 / both:.0f} |")
     if args.json:
         args.json.write_text(json.dumps({"frames": frames, "detections_per_frame": detections / frames,
-                                         "cpu": cpu_name(), **timing}, indent=2))
+                                         "cpu": cpu_name(), "device": args.device, **timing}, indent=2))
     return 0
 
 

@@ -38,7 +38,7 @@ apt_packages=(
   python3-rostest python3-rosbag python3-roslaunch python3-rosmaster python3-rospy
   libnodeletlib-dev libnodeletlib-tools pluginlib-dev
   libtf2-ros-dev python3-tf2-ros libtf2-geometry-msgs-dev libtf2-eigen-dev libmessage-filters-dev
-  libpcl-conversions-dev libpcl-dev libeigen3-dev libopencv-dev libcv-bridge-dev
+  libpcl-conversions-dev libpcl-dev liblz4-dev libeigen3-dev libopencv-dev libcv-bridge-dev
   libgtest-dev googletest libgmock-dev
   libdiagnostic-updater-dev python3-dynamic-reconfigure libdynamic-reconfigure-config-init-mutex-dev
   libvisualization-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-srvs-dev

@@ -36,7 +36,16 @@ CudaGraphRunner::CudaGraphRunner(TorchModel& model, LogSink& log)
     : model_(model),
       log_(log),
       pool_(at::cuda::graph_pool_handle()),
-      stream_(c10::cuda::getStreamFromPool(/*isHighPriority=*/false, model.device().index())) {}
+      stream_(c10::cuda::getStreamFromPool(/*isHighPriority=*/false, model.device().index())) {
+  // An empty graph padded to a bucket is all padding: a valid graph of exactly that size.
+  const TrackingGraph empty;
+  for (std::size_t rows = 16; rows <= kWarmupRows; rows *= 2)
+    capturedFor(empty, {rows, rows, rows, rows});
+  log_.log(LogLevel::kInfo, "captured " + std::to_string(stats_.captured) + " CUDA graphs (16 to " +
+                                std::to_string(kWarmupRows) + " rows) in " +
+                                std::to_string(static_cast<int>(stats_.capture_ms)) +
+                                " ms at load");
+}
 
 CudaGraphRunner::~CudaGraphRunner() = default;
 
@@ -106,10 +115,10 @@ CudaGraphRunner::Captured* CudaGraphRunner::capturedFor(const TrackingGraph& gra
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     stats_.capture_ms += ms;
     ++stats_.captured;
-    log_.log(LogLevel::kInfo, "captured a CUDA graph for " + describe(buckets) + " in " +
-                                  std::to_string(static_cast<int>(ms)) + " ms (" +
-                                  std::to_string(captured_.size()) + " of " +
-                                  std::to_string(kMaxGraphs) + ")");
+    log_.log(LogLevel::kDebug, "captured a CUDA graph for " + describe(buckets) + " in " +
+                                   std::to_string(static_cast<int>(ms)) + " ms (" +
+                                   std::to_string(captured_.size()) + " of " +
+                                   std::to_string(kMaxGraphs) + ")");
     return captured;
   } catch (const std::exception& error) {
     failed_.insert(buckets);

@@ -17,8 +17,10 @@ namespace ogr3mot {
 
 // Replays one CUDA graph per size bucket (graph_padding.h) instead of launching the NMP forward's
 // kernels one by one: the pinned host inputs' copy to the GPU, the forward and the scores' copy
-// back are one replay. A bucket is captured on its first graph, on the calling thread (capture
-// mode thread-local, so other threads' CUDA work goes on); all buckets share one memory pool.
+// back are one replay. Every bucket up to kWarmupRows rows is captured at construction, so no
+// frame of a stream within it waits for a capture; a larger bucket is captured on its first
+// graph, on the calling thread (capture mode thread-local, so other threads' CUDA work goes on).
+// All buckets share one memory pool.
 // A graph runs eagerly instead (classify() returns false; counted) when a bucket would exceed
 // kMaxBucketRows or kMaxGraphs buckets are held (each logged the first time) or when its
 // bucket's capture failed (logged once per bucket).
@@ -26,6 +28,8 @@ class CudaGraphRunner {
  public:
   static constexpr std::size_t kMaxGraphs = 32;
   static constexpr std::size_t kMaxBucketRows = 65536;
+  // Buckets of 16 to 2,048 rows (8 graphs): KITTI-scale graphs need 64, nuScenes-scale ones 2,048.
+  static constexpr std::size_t kWarmupRows = 2048;
 
   CudaGraphRunner(TorchModel& model, LogSink& log);
   ~CudaGraphRunner();

@@ -1,5 +1,6 @@
 #include "ogr3mot/graph_padding.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -24,14 +25,11 @@ void grow(const std::vector<T>& real, std::size_t rows, std::size_t columns, T f
 }  // namespace
 
 GraphBuckets bucketsFor(const TrackingGraph& graph, std::size_t smallest) {
-  GraphBuckets buckets{};
   const GraphBuckets rows = rowsOf(graph);
-  for (std::size_t k = 0; k < buckets.size(); ++k) {
-    std::size_t size = smallest;
-    while (size < rows[k] + 1) size *= 2;
-    buckets[k] = size;
-  }
-  return buckets;
+  const std::size_t most = *std::max_element(rows.begin(), rows.end());
+  std::size_t size = smallest;
+  while (size < most + 1) size *= 2;
+  return {size, size, size, size};
 }
 
 void padGraph(const TrackingGraph& graph, const GraphBuckets& buckets, TrackingGraph& padded) {

@@ -1,5 +1,7 @@
 // ogr3mot_track: the offline tracker. Sequence files in, one nuScenes tracking results JSON out,
 // scenes tracked in parallel, per-stage timing at the end (the stages of the paper's Table 4).
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -36,7 +38,8 @@ writes one nuScenes tracking results JSON with every sample of every scene.
   --model FILE        TorchScript model for nmp (overrides the config's 'model_path')
   --device NAME       cuda | cpu for nmp (overrides the config's 'device')
   --jobs N            scenes tracked in parallel (default: number of cores)
-  --timing FILE       also write the per-stage timing summary as JSON
+  --timing FILE       also write the per-stage timing summary as JSON (ms per frame: mean,
+                      p50 and p99 of each stage and of the complete step)
   --quiet             no progress line
   --help              this text
 )";
@@ -109,11 +112,15 @@ std::vector<std::string> sequenceFiles(const std::vector<std::string>& inputs) {
   return files;
 }
 
+// Seconds one frame spent in graph generation, classification and post-processing.
+using FrameStageTimes = std::array<double, 3>;
+
 struct SceneResult {
   std::string scene;
   std::vector<std::string> sample_tokens;
   std::vector<std::vector<Track>> tracks;  // per sample
   StageTimes times;
+  std::vector<FrameStageTimes> frame_times;  // per sample, for the percentiles
   TrackerCounters counters;
   std::string error;
 };
@@ -127,7 +134,12 @@ SceneResult trackScene(const std::string& file, const PipelineConfig& config, Lo
     if (!sequence.detector_has_velocity) scene_config.tracker.graph.use_velocity = false;
     Tracker tracker(scene_config.tracker, makePipelineClassifier(scene_config, log), log);
     for (const SequenceFrame& frame : sequence.frames) {
+      const StageTimes before = tracker.stageTimes();
       tracker.step(frame.frame);
+      const StageTimes& after = tracker.stageTimes();
+      result.frame_times.push_back({after.graph_build - before.graph_build,
+                                    after.classify - before.classify,
+                                    after.update - before.update});
       result.sample_tokens.push_back(frame.sample_token);
       result.tracks.push_back(tracker.tracks());
     }
@@ -137,6 +149,36 @@ SceneResult trackScene(const std::string& file, const PipelineConfig& config, Lo
     result.error = error.what();
   }
   return result;
+}
+
+// Nearest-rank percentile of per-frame times, in ms (0 without frames).
+double percentileMs(std::vector<double> seconds, double percent) {
+  if (seconds.empty()) return 0.0;
+  const auto rank =
+      static_cast<std::size_t>(std::ceil(percent / 100.0 * static_cast<double>(seconds.size())));
+  const std::size_t index = std::clamp<std::size_t>(rank, 1, seconds.size()) - 1;
+  std::nth_element(seconds.begin(), seconds.begin() + static_cast<std::ptrdiff_t>(index),
+                   seconds.end());
+  return 1000.0 * seconds[index];
+}
+
+// p50 and p99 of each stage and of the complete step, over every frame of every scene.
+nlohmann::json stagePercentiles(const std::vector<SceneResult>& results) {
+  const std::array<const char*, 4> names = {"graph_build", "classify", "update", "complete"};
+  std::array<std::vector<double>, 4> samples;
+  for (const SceneResult& r : results) {
+    for (const FrameStageTimes& frame : r.frame_times) {
+      for (std::size_t stage = 0; stage < frame.size(); ++stage)
+        samples[stage].push_back(frame[stage]);
+      samples[3].push_back(frame[0] + frame[1] + frame[2]);
+    }
+  }
+  nlohmann::json percentiles;
+  for (std::size_t stage = 0; stage < names.size(); ++stage) {
+    percentiles[std::string(names[stage]) + "_ms_p50"] = percentileMs(samples[stage], 50.0);
+    percentiles[std::string(names[stage]) + "_ms_p99"] = percentileMs(samples[stage], 99.0);
+  }
+  return percentiles;
 }
 
 void printTiming(const std::vector<SceneResult>& results, double wall_s, const Options& options) {
@@ -176,7 +218,7 @@ void printTiming(const std::vector<SceneResult>& results, double wall_s, const O
             << rejected << ", detections without velocity (config uses velocity) "
             << without_velocity << ", births over budget " << births_refused << "\n";
   if (!options.timing.empty()) {
-    const nlohmann::json timing = {
+    nlohmann::json timing = {
         {"frames", total.frames},
         {"scenes", results.size()},
         {"graph_build_ms_per_frame", ms(total.graph_build)},
@@ -191,6 +233,7 @@ void printTiming(const std::vector<SceneResult>& results, double wall_s, const O
         {"rejected_detections", rejected},
         {"births_over_budget", births_refused},
     };
+    timing.update(stagePercentiles(results));
     std::ofstream out(options.timing);
     out << timing.dump(2) << '\n';
     if (!out) throw std::runtime_error(options.timing + ": cannot write the timing summary");

@@ -11,9 +11,10 @@ namespace ogr3mot {
 // track edges. A CUDA graph is captured once per bucket and replayed for every graph that fits.
 using GraphBuckets = std::array<std::size_t, 4>;
 
-// Per kind, the smallest power of two (at least `smallest`) that holds the graph's rows and one
-// padding row; scripts/ogr3mot_tools/padding.py applies the same rule
-// (test/python/test_padding.py).
+// One size for every kind: the smallest power of two (at least `smallest`) that holds each kind's
+// rows and its padding row. A replay takes about as long for any size, so one size for all kinds
+// costs nothing and leaves a stream only a few buckets: few enough to capture them all at load.
+// scripts/ogr3mot_tools/padding.py applies the same rule (test/python/test_padding.py).
 GraphBuckets bucketsFor(const TrackingGraph& graph, std::size_t smallest = 16);
 
 // Writes the graph's eight model inputs grown to `buckets` into `padded`; its other arrays are

@@ -21,8 +21,9 @@ def bucket_of(count: int, smallest: int = 16) -> int:
 
 
 def buckets_for(inputs: Sequence[Tensor]) -> Buckets:
-    detections, tracks, detection_edges, track_edges = (inputs[k].size(0) for k in range(4))
-    return bucket_of(detections), bucket_of(tracks), bucket_of(detection_edges), bucket_of(track_edges)
+    """One size for every kind, the bucket of the kind with the most rows (graph_padding.h)."""
+    size = bucket_of(max(inputs[k].size(0) for k in range(4)))
+    return size, size, size, size
 
 
 def padded(inputs: Sequence[Tensor], buckets: Buckets) -> List[Tensor]:

@@ -3,7 +3,8 @@
 // time per graph (median and p99) on each. The CUDA-graph classifier is loaded on the main thread
 // and runs on another (a nodelet's callback thread); the GPU memory it takes and its growth over
 // 10,000 further frames are printed. Exit status 0 only when CUDA was used, every score agrees
-// within 1e-5, every graph of the CUDA-graph run was replayed and the memory did not grow.
+// within 1e-5 (plus twice its run-to-run spread), every graph of the CUDA-graph run was replayed
+// and the memory did not grow.
 #include <c10/cuda/CUDACachingAllocator.h>
 #include <cuda_runtime_api.h>
 #include <torch/serialize.h>
@@ -65,11 +66,29 @@ Timing timePerGraph(ogr3mot::NmpClassifier& classifier, const std::vector<Tracki
   return {times[times.size() / 2], times[std::min(times.size() - 1, times.size() * 99 / 100)]};
 }
 
+// The largest difference between two passes of the classifier over the same graphs: 0 on the
+// CPU; on CUDA, atomic segment sums add in a new order on every pass.
+double runToRunSpread(ogr3mot::NmpClassifier& classifier,
+                      const std::vector<TrackingGraph>& graphs) {
+  double spread = 0.0;
+  for (const TrackingGraph& graph : graphs) {
+    const GraphScores first = classifier.classify(graph);
+    const GraphScores second = classifier.classify(graph);
+    spread = std::max({spread, maxDifference(first.detection, torch::tensor(second.detection)),
+                       maxDifference(first.detection_edge, torch::tensor(second.detection_edge)),
+                       maxDifference(first.track_edge, torch::tensor(second.track_edge))});
+  }
+  return spread;
+}
+
 // Parity against each reference the case holds, then timing; returns whether the classifier's
-// own device agrees within 1e-5.
+// own device agrees within 1e-5, widened by twice the classifier's run-to-run spread (the
+// reference, computed the same way, has that spread too).
 bool check(ogr3mot::NmpClassifier& classifier, const c10::Dict<c10::IValue, c10::IValue>& dict,
            const std::vector<TrackingGraph>& graphs, const std::string& label) {
   bool ok = true;
+  const double spread = runToRunSpread(classifier, graphs);
+  std::cout << label << ": run-to-run max |diff| = " << spread << "\n";
   for (const std::string reference : {"cpu", "cuda"}) {
     if (!dict.contains(reference + "/detection")) continue;
     double worst = 0.0;
@@ -86,7 +105,7 @@ bool check(ogr3mot::NmpClassifier& classifier, const c10::Dict<c10::IValue, c10:
     std::cout << label << " vs Python on " << reference << ": max |diff| = " << worst << " over "
               << graphs.size() << " graphs\n";
     if (reference == (classifier.onCuda() ? std::string("cuda") : std::string("cpu")))
-      ok = ok && worst <= 1e-5;
+      ok = ok && worst <= 1e-5 + 2.0 * spread;
   }
   timePerGraph(classifier, graphs);  // warm-up pass
   const Timing timing = timePerGraph(classifier, graphs);

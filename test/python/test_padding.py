@@ -17,6 +17,8 @@ CONFIG = REPO_ROOT / "config" / "tracker.yaml"
 
 def test_buckets_are_powers_of_two_with_room_for_the_padding_row() -> None:
     assert [bucket_of(n) for n in (0, 15, 16, 31, 32, 600)] == [16, 16, 32, 32, 64, 1024]
+    rows = [torch.zeros(n, 1) for n in (15, 3, 40, 2)]
+    assert buckets_for(rows) == (64, 64, 64, 64)  # one size for every kind: the largest kind's
 
 
 @pytest.mark.parametrize("model_name", ["kitti.pt", "synthetic.pt"])

@@ -38,6 +38,28 @@ def test_cpp_tracker_reads_python_written_files(tmp_path) -> None:
     assert "graph generation" in run.stderr and "post-processing" in run.stderr
 
 
+def test_timing_summary_gives_each_stage_mean_and_percentiles(tmp_path) -> None:
+    paths = []
+    for name in ("scene-a", "scene-b"):
+        paths.append(tmp_path / f"{name}.json")
+        write_sequence(linear_scene(name), paths[-1])
+    config = tmp_path / "tracker.yaml"
+    config.write_text("classifier: heuristic\n")
+    timing_path = tmp_path / "timing.json"
+    run = subprocess.run([str(ogr3mot_binary()), "--config", str(config), "--output", str(tmp_path / "out.json"),
+                          "--quiet", "--timing", str(timing_path), *map(str, paths)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    timing = json.loads(timing_path.read_text())
+    assert timing["frames"] == 40
+    stages = ("graph_build", "classify", "update")
+    for stage in (*stages, "complete"):
+        assert 0.0 <= timing[f"{stage}_ms_p50"] <= timing[f"{stage}_ms_p99"], stage
+    # A complete frame is the sum of its stages; over 40 frames the nearest-rank p99 is the maximum.
+    assert timing["complete_ms_p99"] >= max(timing[f"{stage}_ms_p99"] for stage in stages)
+    assert timing["complete_ms_p99"] <= sum(timing[f"{stage}_ms_p99"] for stage in stages) + 1e-9
+    assert timing["graph_build_ms_p50"] > 0.0
+
+
 def broken(tmp_path, scene, mutate) -> str:
     data = sequence_to_json(scene)
     mutate(data)

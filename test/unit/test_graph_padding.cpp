@@ -25,13 +25,15 @@ TrackingGraph smallGraph() {
   return g;
 }
 
-TEST(GraphPadding, BucketsArePowersOfTwoWithRoomForThePaddingRow) {
+TEST(GraphPadding, BucketsAreOnePowerOfTwoForEveryKindWithRoomForThePaddingRow) {
   TrackingGraph g = smallGraph();
   EXPECT_EQ(bucketsFor(g), (GraphBuckets{16, 16, 16, 16}));
   g.detection_features.resize(15 * kDetectionFeatureDim);  // 15 + padding row fit 16
-  g.detection_edge_source.resize(16);                      // 16 + padding need 32
+  EXPECT_EQ(bucketsFor(g), (GraphBuckets{16, 16, 16, 16}));
+  g.detection_edge_source.resize(16);  // 16 + padding need 32, for every kind
+  EXPECT_EQ(bucketsFor(g), (GraphBuckets{32, 32, 32, 32}));
   g.track_edge_detection.resize(600);
-  EXPECT_EQ(bucketsFor(g), (GraphBuckets{16, 16, 32, 1024}));
+  EXPECT_EQ(bucketsFor(g), (GraphBuckets{1024, 1024, 1024, 1024}));
   EXPECT_EQ(bucketsFor(TrackingGraph{}, 4), (GraphBuckets{4, 4, 4, 4}));
 }
 
