@@ -20,7 +20,7 @@ classifier: heuristic         # heuristic | oracle (needs ground truth) | nmp
 model_path: ""                # TorchScript model for nmp (relative to this file)
 device: cuda                  # cuda | cpu; cuda falls back to cpu without a GPU
 cpu_threads: 1                # threads of the NMP classifier on the CPU (libtorch and BLAS, process-wide)
-cuda_graphs: false            # NMP on CUDA: replay one captured CUDA graph per size bucket (docs/benchmarks.md)
+cuda_graphs: true             # NMP on CUDA: replay one captured CUDA graph per size bucket (docs/benchmarks.md)
 
 graph:
   use_velocity: true                 # false for detectors without velocity (PointRCNN)

@@ -116,7 +116,9 @@ class NmpClassifier::Runtime {
 void NmpClassifier::Runtime::startCudaGraphs(bool wanted, LogSink& log) {
   if (!wanted) return;
   if (!model.onCuda()) {
-    log.log(LogLevel::kWarn, "cuda_graphs is on but the model runs on the CPU: not used");
+    // On by default; a CPU model (asked for, or the fallback without a GPU, logged already) has
+    // no use for it.
+    log.log(LogLevel::kDebug, "cuda_graphs is on but the model runs on the CPU: not used");
     return;
   }
 #ifdef OGR3MOT_WITH_CUDA

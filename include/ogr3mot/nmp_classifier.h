@@ -23,8 +23,8 @@ struct NmpModelInfo {
 };
 
 struct NmpClassifierOptions {
-  int cpu_threads = 1;       // libtorch's and BLAS's threads on the CPU (process-wide)
-  bool cuda_graphs = false;  // on CUDA: replay captured CUDA graphs of padded graphs
+  int cpu_threads = 1;      // libtorch's and BLAS's threads on the CPU (process-wide)
+  bool cuda_graphs = true;  // on CUDA: replay captured CUDA graphs of padded graphs
 };
 
 // What the CUDA-graph path did (all zero without it).

@@ -17,7 +17,7 @@ struct PipelineConfig {
   std::string model_path;                // TorchScript model for nmp, relative to the YAML file
   std::string device = "cuda";           // cuda | cpu (cuda falls back to cpu)
   int cpu_threads = 1;                   // threads of the NMP classifier on the CPU
-  bool cuda_graphs = false;              // NMP on CUDA: replay captured CUDA graphs
+  bool cuda_graphs = true;               // NMP on CUDA: replay captured CUDA graphs
 };
 
 // A configuration file that cannot be used; the message names the file and the key.

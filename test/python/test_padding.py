@@ -85,7 +85,7 @@ def test_cuda_graphs_give_the_eager_scores_and_fall_back_without_a_gpu(tmp_path)
     if requested.compute_device == "cpu":  # no GPU (CI): eager on the CPU, nothing captured
         assert stats == {"captured": 0, "replays": 0, "eager_runs": 0, "capture_ms": 0.0}
     else:
-        assert (stats["captured"], stats["replays"], stats["eager_runs"]) == (1, 1, 0)
+        assert (stats["captured"], stats["replays"], stats["eager_runs"]) == (8, 1, 0)  # buckets 16-2,048 at load
 
 
 def test_a_graph_larger_than_its_buckets_is_refused() -> None:
