@@ -46,7 +46,8 @@ heuristic:
   min_active_score: 0.3         # heuristic classifier: detections at or above are active
 
 # Graph truncation per class: a detection edge exists within max_speed * dt + detection_margin
-# (bird's-eye distance); a track edge within track_edge_gate.
+# (bird's-eye distance); a track edge within track_edge_gate. Optional per class:
+# birth_threshold (updater.birth_threshold for that class only).
 classes:
   car:        {max_speed: 20.0, detection_margin: 2.0, track_edge_gate: 4.0}
   bus:        {max_speed: 15.0, detection_margin: 3.0, track_edge_gate: 5.0}

@@ -77,6 +77,8 @@ class Section {
     for (int k = 0; k < N; ++k) value(k) = list[static_cast<std::size_t>(k)];
   }
 
+  bool has(const char* key) const { return node_ && node_[key]; }
+
   Section child(const char* key) {
     seen_.insert(key);
     return Section(file_, name_ + "." + key, node_ ? node_[key] : YAML::Node());
@@ -253,6 +255,10 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
     section.readInRange("max_speed", gate.max_speed, 0.0, 100.0);               // m/s
     section.readInRange("detection_margin", gate.detection_margin, 0.0, 50.0);  // m
     section.readInRange("track_edge_gate", gate.track_edge_gate, 0.0, 50.0);    // m
+    std::optional<float>& birth = tracker.updater.class_birth_threshold[classIndex(object_class)];
+    float threshold = birth.value_or(tracker.updater.birth_threshold);
+    section.readInRange("birth_threshold", threshold, 0.0F, 1.0F);
+    if (section.has("birth_threshold")) birth = threshold;
   });
   classes.finish();
 

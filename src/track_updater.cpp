@@ -297,7 +297,11 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
   for (std::int64_t node = starts[newest_slot]; node < starts[newest_slot + 1]; ++node) {
     if (!is_free_active_newest(node)) continue;
     const auto n = static_cast<std::size_t>(node);
-    if (scores.detection[n] > config_.birth_threshold) {
+    const DetectionRef& ref = graph.detection_refs[n];
+    const ObjectClass object_class = window.detection(ref.frame_sequence, ref.index).object_class;
+    const float birth_threshold =
+        config_.class_birth_threshold[classIndex(object_class)].value_or(config_.birth_threshold);
+    if (scores.detection[n] > birth_threshold) {
       used_[n] = true;
       addTrack(window, graph.detection_refs[n], nullptr, scores.detection[n], now, now);
       continue;

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <utility>
 #include <vector>
@@ -42,6 +44,9 @@ struct TrackUpdaterConfig {
   // Our option (not in the paper): a free active newest detection whose probability is above
   // this starts a track at once instead of a preliminary one; 1 = never (the two-step rule).
   float birth_threshold = 1.0F;
+  // birth_threshold for one class where set (classes.<name>.birth_threshold): e.g. pedestrians,
+  // whom the two-step wait loses most often, born at once while cars keep the two steps.
+  std::array<std::optional<float>, kNumObjectClasses> class_birth_threshold{};
   // Our option (not in the paper): a single-detection birth whose probability is below this is
   // tentative (tracked and matched as any track, reported only once a second detection joins
   // it), so a low birth threshold starts tracks early without reporting unconfirmed ones.

@@ -58,7 +58,8 @@ TEST_F(PipelineConfigTest, ExtendsOverridesOnlyTheGivenKeysAndPathsAreRelative) 
   write("noise.yaml", "classes:\n  car:\n    velocity_measurement: [0.7, 0.8]\n");
   write("base.yaml",
         "window_frames: 4\nmodel_path: models/m.pt\nkalman_noise_file: noise.yaml\n"
-        "classes:\n  car: {max_speed: 11.0, track_edge_gate: 3.0}\n");
+        "classes:\n  car: {max_speed: 11.0, track_edge_gate: 3.0}\n  pedestrian: {birth_threshold: "
+        "0.4}\n");
   fs::create_directories(dir_ / "derived");
   const std::string derived =
       write("derived/child.yaml", "extends: ../base.yaml\nclasses:\n  car: {max_speed: 12.0}\n");
@@ -67,6 +68,9 @@ TEST_F(PipelineConfigTest, ExtendsOverridesOnlyTheGivenKeysAndPathsAreRelative) 
   const ClassGate& car = config.tracker.graph.gates[classIndex(ObjectClass::kCar)];
   EXPECT_DOUBLE_EQ(car.max_speed, 12.0);
   EXPECT_DOUBLE_EQ(car.track_edge_gate, 3.0);
+  const auto& births = config.tracker.updater.class_birth_threshold;
+  EXPECT_EQ(births[classIndex(ObjectClass::kPedestrian)], 0.4F);    // kept through extends
+  EXPECT_FALSE(births[classIndex(ObjectClass::kCar)].has_value());  // updater.birth_threshold
   EXPECT_EQ(config.model_path, (dir_ / "models/m.pt").string());
   EXPECT_DOUBLE_EQ(
       config.tracker.updater.kalman.noise[classIndex(ObjectClass::kCar)].velocity_measurement(1),
@@ -117,7 +121,9 @@ TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
            {"updater:\n  max_time_since_update: -1\n", "'max_time_since_update' must be within"},
            {"min_score: 2\n", "'min_score' must be within [0, 1], not 2"},
            {"classes:\n  car: {track_edge_gate: -3}\n", "'track_edge_gate' must be within [0, 50]"},
-           {"classes:\n  car: {max_speed: 1e308}\n", "'max_speed' must be within [0, 100]"}}) {
+           {"classes:\n  car: {max_speed: 1e308}\n", "'max_speed' must be within [0, 100]"},
+           {"classes:\n  car: {birth_threshold: 1.5}\n",
+            "'birth_threshold' must be within [0, 1]"}}) {
     EXPECT_NE(errorOf(write("range.yaml", yaml)).find(message), std::string::npos) << yaml;
   }
   write("nan_noise.yaml", "classes:\n  car:\n    velocity_measurement: [.nan, 1]\n");

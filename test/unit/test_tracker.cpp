@@ -169,6 +169,22 @@ TEST(Tracker, ABirthThresholdBelowOneStartsConfidentDetectionsAtOnce) {
   EXPECT_EQ(tracker.tracks()[0].id, 1u);
 }
 
+// classes.<c>.birth_threshold: one class born at once, the others keep the two steps.
+TEST(Tracker, APerClassBirthThresholdStartsOnlyThatClassAtOnce) {
+  TrackerConfig config = config2Hz();
+  config.updater.class_birth_threshold[classIndex(ObjectClass::kPedestrian)] = 0.9F;
+  SilentSink sink;
+  Tracker tracker(config, std::make_unique<OracleClassifier>(), sink);
+  tracker.step(makeFrame(
+      0.0, {car(0.0, 0.0, 1), makeDetection(20.0, 0.0, ObjectClass::kPedestrian, 0.8, 2)}));
+  ASSERT_EQ(tracker.tracks().size(), 1u);  // the pedestrian at once
+  EXPECT_EQ(tracker.tracks()[0].object_class, ObjectClass::kPedestrian);
+  ASSERT_EQ(tracker.updater().preliminary().size(), 1u);  // the car waits for its second step
+  tracker.step(makeFrame(
+      0.5, {car(1.0, 0.0, 1), makeDetection(20.5, 0.0, ObjectClass::kPedestrian, 0.8, 2)}));
+  EXPECT_EQ(tracker.tracks().size(), 2u);
+}
+
 // updater.confirm_threshold: a single-detection birth below it is tracked at once but reported
 // only when a second detection joins it; one that never gets one is never reported.
 TEST(Tracker, TentativeBirthsAreReportedOnlyOnceASecondDetectionConfirmsThem) {
