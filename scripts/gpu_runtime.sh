@@ -41,13 +41,15 @@ binary="$(find "${build}" -name ogr3mot_track -type f -perm -u+x | head -n 1)"
 cases=("kitti:kitti_nmp:kitti" "dense:synthetic_nmp:synthetic")
 for case in "${cases[@]}"; do
   IFS=: read -r set config model <<<"${case}"
-  graphs_config="${out}/${config}_cuda_graphs.yaml"
-  printf 'extends: %s\ncuda_graphs: true\n' "${repo_root}/config/${config}.yaml" >"${graphs_config}"
+  for graphs in true false; do
+    printf 'extends: %s\ncuda_graphs: %s\n' "${repo_root}/config/${config}.yaml" "${graphs}" \
+      >"${out}/${config}_cuda_graphs_${graphs}.yaml"
+  done
   if [ "${set}" = kitti ]; then input=(--sequences "${kitti}"/*.json); else input=(--generate); fi
   for mode in cpu cuda cuda_graphs; do
     device=${mode%_graphs}
-    config_file="${repo_root}/config/${config}.yaml"
-    [ "${mode}" = cuda_graphs ] && config_file="${graphs_config}"
+    config_file="${out}/${config}_cuda_graphs_false.yaml"
+    [ "${mode}" = cuda_graphs ] && config_file="${out}/${config}_cuda_graphs_true.yaml"
     echo "== ${set}, ${model}.pt, ${mode}"
     python3 "${repo_root}/scripts/benchmark_runtime.py" "${input[@]}" --config "${config_file}" --classifier nmp \
       --model "${repo_root}/models/${model}.pt" --device "${device}" --binary "${binary}" --repeat "${repeat}" \

@@ -152,8 +152,10 @@ int main(int argc, char** argv) {
   const std::size_t window = std::stoul(argv[3]);
   const bool velocity = std::string(argv[4]) == "1";
   bool ok = true;
+  ogr3mot::NmpClassifierOptions eager;
+  eager.cuda_graphs = false;  // on by default
   for (const auto device : {ogr3mot::ComputeDevice::kCpu, ogr3mot::ComputeDevice::kCuda}) {
-    ogr3mot::NmpClassifier classifier(argv[1], device, window, velocity, log);
+    ogr3mot::NmpClassifier classifier(argv[1], device, window, velocity, log, eager);
     ok =
         check(classifier, dict, graphs, "C++ NmpClassifier on " + classifier.computeDevice()) && ok;
     if (device == ogr3mot::ComputeDevice::kCuda) ok = ok && classifier.onCuda();
