@@ -19,7 +19,6 @@ paths=(
   /usr/include/lz4.h /usr/include/lz4hc.h /usr/include/lz4frame.h
   /usr/include/openssl /usr/include/${arch}/openssl
   ${lib}/cmake/pcl ${lib}/cmake/yaml-cpp /usr/share/eigen3/cmake /usr/share/cmake/nlohmann_json
- 
   ${lib}/cmake/Boost-${boost} ${lib}/cmake/BoostDetectToolset-${boost}.cmake ${lib}/cmake/boost_headers-${boost}
 )
 # No flann.pc: it requires hdf5's, and PCL's FindFLANN would then link a libhdf5 the core never
