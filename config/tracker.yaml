@@ -5,6 +5,7 @@
 window_frames: 3              # T, frames in the graph (paper: 3)
 reset_on_jump_back: 1.0       # a frame this much older than the last resets the tracker
 output_coasting_tracks: true  # also report tracks not matched in the newest frame (docs/benchmarks.md)
+held_back_score_scale: 1.0    # ours: coasting and preliminary outputs' tracking_score times this
 min_score: 0.0                # detections below this score never reach the graph
 validator:                    # implausible detections are rejected (counted: out_of_bounds)
   max_range: 500.0            # m from the ego

@@ -303,10 +303,10 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
         config_.class_birth_threshold[classIndex(object_class)].value_or(config_.birth_threshold);
     if (scores.detection[n] > birth_threshold) {
       used_[n] = true;
-      addTrack(window, graph.detection_refs[n], nullptr, scores.detection[n], now, now);
+      addTrack(window, ref, nullptr, scores.detection[n], now, now);
       continue;
     }
-    preliminary_.push_back(graph.detection_refs[n]);
+    preliminary_.push_back(ref);
     if (config_.output_preliminary) {
       preliminary_ids_.push_back(next_id_++);
       preliminary_probability_.push_back(scores.detection[n]);

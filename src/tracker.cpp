@@ -157,12 +157,16 @@ FrameOutcome Tracker::step(const Frame& frame) {
   for (std::size_t i = 0; i < updater_.tracks().size(); ++i) {
     const TrackRecord& record = updater_.tracks()[i];
     if (record.tentative) continue;
-    const double since_update = frame.timestamp - record.last_update_time;
-    if (since_update < kUpdatedEpsilon || config_.output_coasting_tracks) {
-      output_.push_back(updater_.snapshot(i, frame.timestamp));
-    }
+    const bool updated = frame.timestamp - record.last_update_time < kUpdatedEpsilon;
+    if (!updated && !config_.output_coasting_tracks) continue;
+    output_.push_back(updater_.snapshot(i, frame.timestamp));
+    if (!updated) output_.back().tracking_score *= config_.held_back_score_scale;
   }
+  const std::size_t first_preliminary = output_.size();
   updater_.appendPreliminary(window_, output_);
+  for (std::size_t i = first_preliminary; i < output_.size(); ++i) {
+    output_[i].tracking_score *= config_.held_back_score_scale;
+  }
   times_.update += secondsSince(update_start);
   ++times_.frames;
 

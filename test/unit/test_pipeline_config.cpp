@@ -120,6 +120,7 @@ TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
            {"updater:\n  edge_threshold: -0.1\n", "'edge_threshold' must be within [0, 1]"},
            {"updater:\n  max_time_since_update: -1\n", "'max_time_since_update' must be within"},
            {"min_score: 2\n", "'min_score' must be within [0, 1], not 2"},
+           {"held_back_score_scale: 0\n", "'held_back_score_scale' must be within [1e-06, 1]"},
            {"classes:\n  car: {track_edge_gate: -3}\n", "'track_edge_gate' must be within [0, 50]"},
            {"classes:\n  car: {max_speed: 1e308}\n", "'max_speed' must be within [0, 100]"},
            {"classes:\n  car: {birth_threshold: 1.5}\n",

@@ -344,6 +344,24 @@ TEST(Tracker, TrackEndsAfterMaxTimeSinceUpdateAndCoastsUntilThen) {
   EXPECT_EQ(tracker.updater().lastTerminated(), 1u);
 }
 
+TEST(Tracker, HeldBackOutputsAreScaledWhileUpdatedTracksKeepTheirScore) {
+  SilentSink sink;
+  TrackerConfig config = config2Hz();
+  config.output_coasting_tracks = true;
+  config.updater.output_preliminary = true;
+  config.held_back_score_scale = 0.01;
+  Tracker tracker(config, std::make_unique<OracleClassifier>(), sink);
+  tracker.step(makeFrame(0.0, {car(0.0, 0.0, 1, 0.7)}));
+  ASSERT_EQ(tracker.tracks().size(), 1u);  // the preliminary detection
+  EXPECT_NEAR(tracker.tracks()[0].tracking_score, 0.007, 1e-12);
+  tracker.step(makeFrame(0.5, {car(1.0, 0.0, 1, 0.9)}));
+  ASSERT_EQ(tracker.tracks().size(), 1u);  // confirmed and updated: the mean detector score
+  EXPECT_NEAR(tracker.tracks()[0].tracking_score, 0.8, 1e-12);
+  tracker.step(makeFrame(1.0, {}));
+  ASSERT_EQ(tracker.tracks().size(), 1u);  // coasting: a third of its life gone, then scaled
+  EXPECT_NEAR(tracker.tracks()[0].tracking_score, 0.8 * (1.0 - 0.5 / 1.5) * 0.01, 1e-12);
+}
+
 TEST(Tracker, CoastingTracksAreHiddenUnlessAskedFor) {
   SilentSink sink;
   Tracker tracker(config2Hz(), std::make_unique<OracleClassifier>(), sink);
