@@ -10,6 +10,7 @@
 set -euo pipefail
 
 out="$(realpath -m "${1:?usage: make_device_prefix.sh OUT.tar.xz}")"
+mkdir -p "$(dirname "${out}")"
 arch=x86_64-linux-gnu
 lib=/usr/lib/${arch}
 boost=1.74.0

@@ -1,5 +1,5 @@
 """The neural message passing network of the paper (Sec. 3.2, Suppl. A.1), TorchScript-ready
-and within the ops of libtorch 1.13 (linear, relu, cat, index_add_).
+and within the ops of libtorch 1.13 (linear, relu, _addmm_activation, cat, index_add_).
 
 Inputs are the flat arrays of ogr3mot's TrackingGraph (include/ogr3mot/tracking_graph.h): the
 feature layout is defined once in C++, and the model carries the schema version, its input
@@ -29,12 +29,26 @@ FEATURE_WIDTHS = dict(zip(MODEL_INPUTS[:4], (DETECTION_DIM, TRACK_DIM, DETECTION
 EMBEDDING = 128
 
 
+class LinearRelu(nn.Linear):
+    """A linear layer and its ReLU. At inference one kernel (addmm with a ReLU epilogue; cuBLASLt
+    on CUDA) instead of two: most of the network's layers are these, and on a GPU its time is
+    the number of kernels."""
+
+    def forward(self, x: Tensor) -> Tensor:
+        if self.training:
+            return torch.relu(nn.functional.linear(x, self.weight, self.bias))
+        return torch._addmm_activation(self.bias, x, self.weight.t())
+
+
 def mlp(sizes: List[int], last_relu: bool = True) -> nn.Sequential:
     layers: List[nn.Module] = []
     for k in range(len(sizes) - 1):
-        layers.append(nn.Linear(sizes[k], sizes[k + 1]))
         if k < len(sizes) - 2 or last_relu:
-            layers.append(nn.ReLU())
+            # The Identity holds the ReLU's place: parameter names stay those of (Linear, ReLU)
+            # pairs, so models exported before the fused layer load into this network.
+            layers += [LinearRelu(sizes[k], sizes[k + 1]), nn.Identity()]
+        else:
+            layers.append(nn.Linear(sizes[k], sizes[k + 1]))
     return nn.Sequential(*layers)
 
 
@@ -119,7 +133,7 @@ class NmpNetwork(nn.Module):
         self.message_future = mlp([3 * e, 256, 256, 128, e])
         self.message_track = mlp([3 * e, 256, 256, 128, e])
         self_inputs = 2 if node_self_input else 0
-        self.update_detection = nn.Sequential(nn.Linear((3 + self_inputs) * e, e), nn.ReLU())
+        self.update_detection = mlp([(3 + self_inputs) * e, e])
         self.message_to_track = mlp([3 * e, 256, 256, 128, e])
         self.update_track = nn.Linear((1 + self_inputs) * e, e)
         self.classify_detection = mlp([e, 128, 32, 8, 1], last_relu=False)

@@ -407,6 +407,27 @@ def export(model: NmpNetwork, path: Path, config: TrainingConfig, extra: dict,
     path.with_suffix(".json").write_text(json.dumps(info, indent=2))
 
 
+def rescript(source: Path, out: Path) -> NmpNetwork:
+    """An exported model's weights and attributes in today's network code: the same weights (the
+    same digest) with today's forward, e.g. to move a shipped model onto a faster inference path
+    without retraining. The JSON sidecar is copied."""
+    exported = torch.jit.load(str(source), map_location="cpu")
+    info = json.loads(source.with_suffix(".json").read_text())
+    defaults = model_arguments(NmpNetwork())
+    model = NmpNetwork(**{name: info.get(name, value) for name, value in defaults.items()})
+    model.load_state_dict(exported.state_dict())
+    model.training_info = exported.training_info
+    model.weights_sha256 = weights_digest(model)
+    recorded = getattr(exported, "weights_sha256", "")  # models exported before digests have none
+    if recorded and model.weights_sha256 != recorded:
+        raise ValueError(f"{source}: the weights changed in re-scripting (digest {model.weights_sha256[:12]}..., "
+                         f"recorded {recorded[:12]}...)")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    torch.jit.script(model.eval()).save(str(out))
+    out.with_suffix(".json").write_text(source.with_suffix(".json").read_text())
+    return model
+
+
 def source_commit() -> str:
     """The project's git commit (with '-dirty' for uncommitted changes), or 'unknown'."""
     root = Path(__file__).resolve().parents[2]

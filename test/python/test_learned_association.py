@@ -13,11 +13,11 @@ import torch
 from conftest import REPO_ROOT, ogr3mot_binary
 from fake_models import IntClasses, TensorOutput
 from ogr3mot_tools.ensemble import write_ensemble
-from ogr3mot_tools.nmp import NmpNetwork, graph_tensors
+from ogr3mot_tools.nmp import LinearRelu, NmpNetwork, graph_tensors
 from ogr3mot_tools.sequence import write_sequence
 from ogr3mot_tools.synthetic import SceneConfig, generate_scene
 from ogr3mot_tools.graph_shards import FIELDS, load_shard, save_shard
-from ogr3mot_tools.training import TrainingConfig, export, model_from_checkpoint, save_checkpoint, train
+from ogr3mot_tools.training import TrainingConfig, export, model_from_checkpoint, rescript, save_checkpoint, train
 
 CONFIG = REPO_ROOT / "config" / "tracker.yaml"
 
@@ -245,6 +245,36 @@ def test_the_inference_forward_gives_the_shipped_models_scores(model, scenes) ->
         with torch.no_grad():
             for got, expected in zip(scripted(*graph_tensors(g)), shipped(*graph_tensors(g))):
                 torch.testing.assert_close(got, expected, atol=1e-5, rtol=0)
+
+
+def test_the_fused_inference_layer_computes_relu_of_linear_and_trains_as_one() -> None:
+    layer = LinearRelu(5, 4)
+    x = torch.randn(7, 5, requires_grad=True)
+    reference = torch.relu(torch.nn.functional.linear(x, layer.weight, layer.bias))
+    layer(x).sum().backward()  # training: linear, then ReLU, with autograd
+    assert x.grad is not None and layer.weight.grad is not None
+    with torch.no_grad():
+        torch.testing.assert_close(torch.jit.script(layer.eval())(x), reference, atol=1e-6, rtol=0)
+        assert layer(torch.empty(0, 5)).shape == (0, 4)
+
+
+@pytest.mark.parametrize("model", SHIPPED_MODELS, ids=lambda path: path.name)
+def test_a_rescripted_shipped_model_keeps_its_weights_and_gives_its_scores_in_cpp(model, scenes, tmp_path) -> None:
+    # The shipped files predate the fused layers: scripted again, their weights run on today's
+    # forward, in C++ (frozen and optimised for inference on the CPU) as in Python.
+    rescripted = tmp_path / model.name
+    network = rescript(model, rescripted)
+    shipped = torch.jit.load(str(model)).eval()
+    assert torch.jit.load(str(rescripted)).weights_sha256 == network.weights_sha256
+    info = json.loads(model.with_suffix(".json").read_text())
+    py = bindings()
+    cpp = py.NmpClassifier(str(rescripted), "cpu", info["window_frames"], info["use_velocity"])
+    for g in py.generate_graphs(str(scenes[1]), str(REPO_ROOT / info["config"]))[4:8]:
+        with torch.no_grad():
+            expected = [x.numpy() for x in shipped(*graph_tensors(g))]
+        got = cpp.classify(g)
+        for name, reference in zip(("detection", "detection_edge", "track_edge"), expected):
+            np.testing.assert_allclose(got[name], reference, atol=1e-5, rtol=0)
 
 
 def test_a_torchscript_file_that_is_not_an_nmp_model_is_refused(tmp_path) -> None:
