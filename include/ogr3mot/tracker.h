@@ -25,9 +25,9 @@ struct TrackerConfig {
   bool output_coasting_tracks = false;
   // Our option (not in the paper): the tracking_score of what is reported beside the updated
   // tracks (coasting tracks, and preliminary detections with updater.output_preliminary) is
-  // multiplied by this. At 0.01 they rank below nearly every updated track, so a ranked metric
-  // (AMOTA) gets their recall at its low-score end while higher score thresholds see the same
-  // tracks as without them. 1 = scored like updated tracks.
+  // multiplied by this. The nuScenes devkit ranks tracks by their mean score, so at 0.01 an
+  // unconfirmed preliminary ranks last and a confirmed one lowers only short tracks' means.
+  // 1 = scored like updated tracks.
   double held_back_score_scale = 1.0;
   DetectionValidatorConfig validator;
   DuplicateSuppressorConfig duplicates;
