@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 """NMP + classification time per frame (the paper's Table 4 row) for an exported model on the
 graphs of a shard, on the CPU or a GPU: one forward per graph with the host sync that returns the
-scores, after a warm-up; prints median and mean per graph and the graph sizes.
+scores, after a warm-up; prints median and mean per graph, the graph sizes, and the number of
+kernel-launching ops of one forward (torch profiler; on a GPU a forward's time is mostly its
+kernel count).
 
 Example: scripts/benchmark_nmp.py --model models/kitti.pt --shard /tmp/shards/epoch-0.npz --device cuda"""
 import argparse
+import collections
 import statistics
 import sys
 import time
@@ -14,6 +17,19 @@ import torch
 
 from ogr3mot_tools.graph_shards import load_shard
 from ogr3mot_tools.nmp import graph_tensors
+
+
+# aten ops that launch a kernel of their own (views such as t or squeeze do not)
+KERNEL_OPS = {"aten::addmm", "aten::_addmm_activation", "aten::mm", "aten::relu", "aten::cat", "aten::index",
+              "aten::index_add_", "aten::zeros", "aten::add", "aten::sub", "aten::mul", "aten::div", "aten::sigmoid"}
+
+
+def kernel_ops(model: torch.jit.ScriptModule, inputs: list) -> collections.Counter:
+    """Kernel-launching ops of one forward, outermost only (an op inside another is its kernel)."""
+    with torch.no_grad(), torch.profiler.profile(activities=[torch.profiler.ProfilerActivity.CPU]) as profile:
+        model(*inputs)
+    return collections.Counter(e.name for e in profile.events() if e.name in KERNEL_OPS
+                               and (e.cpu_parent is None or e.cpu_parent.name not in KERNEL_OPS))
 
 
 def main() -> int:
@@ -48,6 +64,8 @@ def main() -> int:
     print(f"{args.model.name} on {name}: {len(times)} graphs, mean {mean_sizes[0]:.0f} detection nodes, "
           f"{mean_sizes[1]:.0f} detection edges, {mean_sizes[2]:.0f} track edges")
     print(f"NMP + classification: median {statistics.median(times):.3f} ms, mean {statistics.mean(times):.3f} ms")
+    ops = kernel_ops(model, inputs[0])
+    print(f"kernel-launching ops per forward (first graph): {sum(ops.values())} ({dict(sorted(ops.items()))})")
     return 0
 
 
