@@ -74,11 +74,6 @@ TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   if (!output_frame_.empty())
     local_publisher_ = nh_.advertise<ogr3mot::Track3DArray>("local_tracks", 10);
   reset_service_ = pnh_.advertiseService("reset", &TrackerRos::onReset, this);
-  diagnostics_.setHardwareID("ogr3mot_tracker");
-  diagnostics_.add("tracker", this, &TrackerRos::produceDiagnostics);
-  diagnostics_timer_ = nh_.createTimer(
-      ::ros::Duration(1.0), [this](const ::ros::TimerEvent&) { diagnostics_.force_update(); });
-
   subscriber_.subscribe(nh_, "detections", 10);
   // Registered before the tf filter, so it sees every message before the filter can pass it.
   subscriber_.registerCallback(&TrackerRos::onArrival, this);
@@ -90,6 +85,12 @@ TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   tf_filter_->registerFailureCallback(boost::bind(
       &TrackerRos::onTransformFailure, this, boost::placeholders::_1, boost::placeholders::_2));
   worker_ = std::thread(&TrackerRos::workerLoop, this);
+  // Last, after the subscription: a client that has seen a report and is connected to the
+  // detections topic loses no message (another nodelet of the manager may have connected first).
+  diagnostics_.setHardwareID("ogr3mot_tracker");
+  diagnostics_.add("tracker", this, &TrackerRos::produceDiagnostics);
+  diagnostics_timer_ = nh_.createTimer(
+      ::ros::Duration(1.0), [this](const ::ros::TimerEvent&) { diagnostics_.force_update(); });
 }
 
 TrackerRos::~TrackerRos() {

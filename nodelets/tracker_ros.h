@@ -29,6 +29,7 @@ namespace ogr3mot::ros {
 // -> tracks, published as shared pointers to const messages (zero-copy inside a manager).
 //   sub: detections (ogr3mot/Detection3DArray)      pub: tracks (ogr3mot/Track3DArray)
 //   srv: ~reset (std_srvs/Trigger)                   diagnostics through diagnostic_updater
+// Ready: the first diagnostics report (about 1 s after start) comes after the subscription.
 //   ~config_file   pipeline YAML (default: <package>/config/tracker.yaml; docs/parameters.md)
 //   ~classifier, ~model_path, ~device   override the YAML's keys of the same name
 //   ~fixed_frame (odom)    tracking frame; detections already in it pass unchanged

@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """Reads every JUnit XML file under a results folder (GoogleTest, rostest, pytest) and prints one
-line per file plus the summary line CI reads:  ogr3mot tests: N passed, M failed
+line per file, each failed case with the first lines of its message (CI logs keep only the end
+of the output), and the summary line CI reads:  ogr3mot tests: N passed, M failed
 Exits 1 when a test failed, errored or was skipped, or an expected result file is missing."""
 from __future__ import annotations
 
 import argparse
 import sys
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 
@@ -17,6 +18,17 @@ class FileResult:
     passed: int = 0
     failed: int = 0
     skipped: int = 0
+    failures: list[str] = field(default_factory=list)  # "case: first lines of the message"
+
+
+MESSAGE_LINES = 4
+
+
+def failure_text(case: ET.Element, problem: ET.Element) -> str:
+    text = "\n".join(part for part in (problem.get("message", ""), problem.text or "") if part.strip())
+    lines = [line.strip() for line in text.splitlines() if line.strip()][:MESSAGE_LINES]
+    name = ".".join(part for part in (case.get("classname", ""), case.get("name", "")) if part)
+    return f"{name}: " + " | ".join(lines)
 
 
 def read_results(path: Path) -> FileResult:
@@ -28,8 +40,10 @@ def read_results(path: Path) -> FileResult:
         result.failed = 1
         return result
     for case in root.iter("testcase"):
-        if case.find("failure") is not None or case.find("error") is not None:
+        problem = case.find("failure") if case.find("failure") is not None else case.find("error")
+        if problem is not None:
             result.failed += 1
+            result.failures.append(failure_text(case, problem))
         elif case.find("skipped") is not None:
             result.skipped += 1
         else:
@@ -58,6 +72,8 @@ def main() -> int:
     for r in results:
         status = "ok" if r.failed == 0 and r.skipped == 0 else "FAILED"
         print(f"  {r.name}: {r.passed} passed, {r.failed} failed, {r.skipped} skipped [{status}]")
+        for failure in r.failures:
+            print(f"      {failure}")
     found = {r.name for r in results}
     missing = [name for name in args.expect if name not in found]
     for name in missing:

@@ -63,10 +63,13 @@ class Pipeline : public ::testing::Test {
     // tracker's tf listener is connected: a transform sent before that is lost, and the
     // detections stamped with it wait for it in vain.
     tf_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", 100);
+    // The marker nodelet subscribes to the detections too, and may connect the manager before
+    // the tracker has subscribed: the tracker's first report says it has.
     ASSERT_TRUE(waitFor(
         [&] {
           return detections_.getNumSubscribers() > 0 && tf_.getNumSubscribers() > 0 &&
-                 tracks_sub_.getNumPublishers() > 0 && markers_sub_.getNumPublishers() > 0;
+                 tracks_sub_.getNumPublishers() > 0 && markers_sub_.getNumPublishers() > 0 &&
+                 !diagnosticSummary().empty();
         },
         30.0));
   }
