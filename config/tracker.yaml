@@ -22,6 +22,7 @@ model_path: ""                # TorchScript model for nmp (relative to this file
 device: cuda                  # cuda | cpu; cuda falls back to cpu without a GPU
 cpu_threads: 1                # threads of the NMP classifier on the CPU (libtorch and BLAS, process-wide)
 cuda_graphs: true             # NMP on CUDA: replay one captured CUDA graph per size bucket (docs/benchmarks.md)
+cuda_precision: fp32          # NMP on CUDA: fp32 | tf32 (TF32 matrix products: faster, scores differ ~1e-3)
 
 graph:
   use_velocity: true                 # false for detectors without velocity (PointRCNN)

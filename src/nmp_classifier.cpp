@@ -87,7 +87,9 @@ class NmpClassifier::Runtime {
  public:
   Runtime(const std::string& model_path, ComputeDevice device, LogSink& log,
           const NmpClassifierOptions& options)
-      : model(model_path, device, log, options.cpu_threads) {}
+      : model(model_path, device, log, options.cpu_threads) {
+    setCudaPrecision(options.cuda_precision, log);
+  }
 
   // The model's inputs over the graph's arrays (CPU) or over one staged copy of them (CUDA).
   std::vector<c10::IValue> inputs(const TrackingGraph& graph) {
@@ -100,6 +102,8 @@ class NmpClassifier::Runtime {
   CudaGraphStats stats() const;
   // Call once the model is warmed up eagerly, so that a capture never sees its first runs.
   void startCudaGraphs(bool wanted, LogSink& log);
+  // Before the warm-up and any capture: a captured graph keeps the kernels chosen then.
+  void setCudaPrecision(CudaPrecision precision, LogSink& log);
 
   TorchModel model;
 
@@ -112,6 +116,17 @@ class NmpClassifier::Runtime {
   torch::Tensor host_staging_;    // pinned, bytes
   torch::Tensor device_staging_;  // on the model's GPU, bytes
 };
+
+void NmpClassifier::Runtime::setCudaPrecision(CudaPrecision precision, LogSink& log) {
+  const bool tf32 = precision == CudaPrecision::kTf32;
+  if (!model.onCuda()) {
+    if (tf32) log.log(LogLevel::kDebug, "cuda_precision tf32: the model runs on the CPU, fp32");
+    return;
+  }
+  // Set either way: fp32 must not inherit TF32 from another user of the process.
+  at::globalContext().setAllowTF32CuBLAS(tf32);
+  at::globalContext().setAllowTF32CuDNN(tf32);
+}
 
 void NmpClassifier::Runtime::startCudaGraphs(bool wanted, LogSink& log) {
   if (!wanted) return;

@@ -14,7 +14,7 @@ std::unique_ptr<Classifier> makePipelineClassifier(const PipelineConfig& config,
   return std::make_unique<NmpClassifier>(
       config.model_path, computeDeviceFromName(config.device), config.tracker.window_frames,
       config.tracker.graph.use_velocity, log,
-      NmpClassifierOptions{config.cpu_threads, config.cuda_graphs});
+      NmpClassifierOptions{config.cpu_threads, config.cuda_graphs, config.cuda_precision});
 #else
   (void)log;
   throw ConfigError(

@@ -193,6 +193,10 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   root.read("device", config.device);
   root.readInRange("cpu_threads", config.cpu_threads, 1, 64);
   root.read("cuda_graphs", config.cuda_graphs);
+  root.readChoice("cuda_precision",
+                  std::map<std::string, CudaPrecision>{{"fp32", CudaPrecision::kFp32},
+                                                       {"tf32", CudaPrecision::kTf32}},
+                  config.cuda_precision);
   if (config.model_path != previous_model) config.model_path = besideFile(path, config.model_path);
 
   Section validator = root.child("validator");

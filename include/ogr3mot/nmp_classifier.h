@@ -25,6 +25,7 @@ struct NmpModelInfo {
 struct NmpClassifierOptions {
   int cpu_threads = 1;      // libtorch's and BLAS's threads on the CPU (process-wide)
   bool cuda_graphs = true;  // on CUDA: replay captured CUDA graphs of padded graphs
+  CudaPrecision cuda_precision = CudaPrecision::kFp32;  // process-wide, as cpu_threads
 };
 
 // What the CUDA-graph path did (all zero without it).

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "ogr3mot/compute_device.h"
 #include "ogr3mot/heuristic_classifier.h"
 #include "ogr3mot/tracker.h"
 
@@ -18,6 +19,7 @@ struct PipelineConfig {
   std::string device = "cuda";           // cuda | cpu (cuda falls back to cpu)
   int cpu_threads = 1;                   // threads of the NMP classifier on the CPU
   bool cuda_graphs = true;               // NMP on CUDA: replay captured CUDA graphs
+  CudaPrecision cuda_precision = CudaPrecision::kFp32;  // NMP on CUDA: fp32 | tf32
 };
 
 // A configuration file that cannot be used; the message names the file and the key.

@@ -88,6 +88,22 @@ def test_cuda_graphs_give_the_eager_scores_and_fall_back_without_a_gpu(tmp_path)
         assert (stats["captured"], stats["replays"], stats["eager_runs"]) == (8, 1, 0)  # buckets 16-2,048 at load
 
 
+def test_tf32_is_fp32_on_the_cpu_and_close_to_it_on_a_gpu(tmp_path) -> None:
+    import ogr3mot_py
+
+    path = tmp_path / "scene.json"
+    write_sequence(generate_scene("tf32", 988, SceneConfig(duration_s=2.0, objects=10)), path)
+    graph = ogr3mot_py.generate_graphs(str(path), str(CONFIG))[-1]
+    model = str(REPO_ROOT / "models" / "synthetic.pt")
+    plain = ogr3mot_py.NmpClassifier(model, "cpu").classify(graph)
+    requested = ogr3mot_py.NmpClassifier(model, "cuda", tf32=True)
+    scores = requested.classify(graph)
+    # On the CPU (CI) the option changes nothing; TF32 rounds the products' inputs to 10 bits.
+    tolerance = 0.0 if requested.compute_device == "cpu" else 5e-2
+    for head in ("detection", "detection_edge", "track_edge"):
+        assert abs(scores[head] - plain[head]).max(initial=0.0) <= tolerance
+
+
 def test_a_graph_larger_than_its_buckets_is_refused() -> None:
     inputs = [torch.zeros(16, 19), torch.zeros(0, 15), torch.zeros(0, 11), torch.zeros(0, 3)] + \
         [torch.zeros(0, dtype=torch.int64)] * 4

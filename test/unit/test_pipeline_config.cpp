@@ -58,6 +58,7 @@ TEST_F(PipelineConfigTest, ExtendsOverridesOnlyTheGivenKeysAndPathsAreRelative) 
   write("noise.yaml", "classes:\n  car:\n    velocity_measurement: [0.7, 0.8]\n");
   write("base.yaml",
         "window_frames: 4\nmodel_path: models/m.pt\nkalman_noise_file: noise.yaml\n"
+        "cuda_precision: tf32\n"
         "classes:\n  car: {max_speed: 11.0, track_edge_gate: 3.0}\n  pedestrian: {birth_threshold: "
         "0.4}\n");
   fs::create_directories(dir_ / "derived");
@@ -65,6 +66,7 @@ TEST_F(PipelineConfigTest, ExtendsOverridesOnlyTheGivenKeysAndPathsAreRelative) 
       write("derived/child.yaml", "extends: ../base.yaml\nclasses:\n  car: {max_speed: 12.0}\n");
   const PipelineConfig config = loadPipelineConfig(derived);
   EXPECT_EQ(config.tracker.window_frames, 4u);
+  EXPECT_EQ(config.cuda_precision, CudaPrecision::kTf32);
   const ClassGate& car = config.tracker.graph.gates[classIndex(ObjectClass::kCar)];
   EXPECT_DOUBLE_EQ(car.max_speed, 12.0);
   EXPECT_DOUBLE_EQ(car.track_edge_gate, 3.0);
@@ -135,5 +137,8 @@ TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
   const std::string track_score = write("score.yaml", "updater:\n  track_score: best\n");
   EXPECT_NE(errorOf(track_score)
                 .find("'track_score' must be one of 'classifier', 'detection', 'geometric'"),
+            std::string::npos);
+  const std::string precision = write("precision.yaml", "cuda_precision: bf16\n");
+  EXPECT_NE(errorOf(precision).find("'cuda_precision' must be one of 'fp32', 'tf32', not 'bf16'"),
             std::string::npos);
 }
