@@ -149,8 +149,7 @@ PYBIND11_MODULE(ogr3mot_py, m) {
 
   py::class_<NmpClassifier>(m, "NmpClassifier")
       .def(py::init([](const std::string& path, const std::string& device,
-                       std::size_t window_frames, bool use_velocity, bool cuda_graphs,
-                       bool tf32) {
+                       std::size_t window_frames, bool use_velocity, bool cuda_graphs, bool tf32) {
              static StderrLogSink log(LogLevel::kWarn);
              NmpClassifierOptions options;
              options.cuda_graphs = cuda_graphs;
@@ -159,8 +158,7 @@ PYBIND11_MODULE(ogr3mot_py, m) {
                                                     window_frames, use_velocity, log, options);
            }),
            py::arg("model"), py::arg("device") = "cpu", py::arg("window_frames") = 3,
-           py::arg("use_velocity") = true, py::arg("cuda_graphs") = false,
-           py::arg("tf32") = false)
+           py::arg("use_velocity") = true, py::arg("cuda_graphs") = false, py::arg("tf32") = false)
       .def_property_readonly("compute_device", &NmpClassifier::computeDevice)
       .def_property_readonly("cuda_graph_stats",
                              [](const NmpClassifier& classifier) {
