@@ -3,9 +3,11 @@
 # offline tracker ogr3mot_track against the machine's CUDA libtorch and the dependency prefix of
 # scripts/make_device_prefix.sh, then measures the complete per-frame step
 # (scripts/benchmark_runtime.py: graph generation, NMP + classification, post-processing; mean,
-# p50, p99) with the shipped models, the classifier on the CPU (one thread), eager CUDA and CUDA
-# graphs, on KITTI val and on the generated nuScenes-scale set. Keeps every run's tracking results
-# and says whether the CUDA runs tracked exactly what the CPU run tracked.
+# p50, p99) with the shipped models, the classifier on the CPU (one thread), eager CUDA, CUDA
+# graphs, and CUDA graphs with TF32 (cuda_precision: tf32), on KITTI val and on the generated
+# nuScenes-scale set. Keeps every run's tracking results
+# and says whether the CUDA runs tracked exactly what the CPU run tracked; packs the results into
+# OUT_DIR/results.tar.xz.
 # Usage: scripts/gpu_runtime.sh PREFIX.tar.xz KITTI_VAL_SEQUENCE_DIR OUT_DIR [REPEAT]
 set -euo pipefail
 
@@ -37,25 +39,27 @@ cmake --build "${build}" -j"$(nproc)" --target ogr3mot_track >>"${out}/cmake.log
   { tail -n 40 "${out}/cmake.log"; exit 1; }
 binary="$(find "${build}" -name ogr3mot_track -type f -perm -u+x | head -n 1)"
 
-# set:config:model; each runs with the classifier on the CPU, on CUDA eagerly and with CUDA graphs.
+# set:config:model; each runs in every mode below.
 cases=("kitti:kitti_nmp:kitti" "dense:synthetic_nmp:synthetic")
 for case in "${cases[@]}"; do
   IFS=: read -r set config model <<<"${case}"
-  for graphs in true false; do
-    printf 'extends: %s\ncuda_graphs: %s\n' "${repo_root}/config/${config}.yaml" "${graphs}" \
-      >"${out}/${config}_cuda_graphs_${graphs}.yaml"
+  # mode:cuda_graphs:cuda_precision
+  for mode_config in cpu:false:fp32 cuda:false:fp32 cuda_graphs:true:fp32 cuda_graphs_tf32:true:tf32; do
+    IFS=: read -r mode graphs precision <<<"${mode_config}"
+    printf 'extends: %s\ncuda_graphs: %s\ncuda_precision: %s\n' "${repo_root}/config/${config}.yaml" \
+      "${graphs}" "${precision}" >"${out}/${config}_${mode}.yaml"
   done
   if [ "${set}" = kitti ]; then input=(--sequences "${kitti}"/*.json); else input=(--generate); fi
-  for mode in cpu cuda cuda_graphs; do
-    device=${mode%_graphs}
-    config_file="${out}/${config}_cuda_graphs_false.yaml"
-    [ "${mode}" = cuda_graphs ] && config_file="${out}/${config}_cuda_graphs_true.yaml"
+  for mode in cpu cuda cuda_graphs cuda_graphs_tf32; do
+    device=cuda
+    [ "${mode}" = cpu ] && device=cpu
+    config_file="${out}/${config}_${mode}.yaml"
     echo "== ${set}, ${model}.pt, ${mode}"
     python3 "${repo_root}/scripts/benchmark_runtime.py" "${input[@]}" --config "${config_file}" --classifier nmp \
       --model "${repo_root}/models/${model}.pt" --device "${device}" --binary "${binary}" --repeat "${repeat}" \
       --json "${out}/${set}_${mode}.json" --results "${out}/${set}_${mode}_results.json"
   done
-  for mode in cuda cuda_graphs; do
+  for mode in cuda cuda_graphs cuda_graphs_tf32; do
     if cmp -s "${out}/${set}_cpu_results.json" "${out}/${set}_${mode}_results.json"; then
       echo "${set}: ${mode} tracked exactly what the CPU tracked (results files identical)"
     else
@@ -63,3 +67,5 @@ for case in "${cases[@]}"; do
     fi
   done
 done 2>&1 | tee "${out}/runtime.txt"
+# One archive of every run's tracking results, to score them where the devkit is.
+(cd "${out}" && tar -cJf results.tar.xz ./*_results.json)
