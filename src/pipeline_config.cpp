@@ -264,6 +264,10 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
     float threshold = birth.value_or(tracker.updater.birth_threshold);
     section.readInRange("birth_threshold", threshold, 0.0F, 1.0F);
     if (section.has("birth_threshold")) birth = threshold;
+    std::optional<float>& node = tracker.updater.class_node_threshold[classIndex(object_class)];
+    float node_threshold = node.value_or(tracker.updater.node_threshold);
+    section.readInRange("node_threshold", node_threshold, low, high);
+    if (section.has("node_threshold")) node = node_threshold;
   });
   classes.finish();
 

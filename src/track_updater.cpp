@@ -199,7 +199,7 @@ void TrackUpdater::assignByDetectionEdges(const TrackingGraph& graph, const Grap
     int best_quality = 0;
     for (const auto& [node, quality] : votes) {
       const auto n = static_cast<std::size_t>(node);
-      if (used_[n] || scores.detection[n] < config_.node_threshold) continue;
+      if (used_[n] || !activeDetection(graph, scores, window, n)) continue;
       const bool tie = best >= 0 && quality == best_quality;
       const double score = graph.detection_score[n];
       if (quality > best_quality ||
@@ -230,7 +230,7 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
   const auto is_free_active_newest = [&](std::int64_t node) {
     const auto n = static_cast<std::size_t>(node);
     return graph.detection_frame[n] == newest_slot && !used_[n] &&
-           scores.detection[n] >= config_.node_threshold;
+           activeDetection(graph, scores, window, n);
   };
 
   // Step two of Sec. 3.2 "Initialization": last step's preliminary detections, now in the second
@@ -312,6 +312,14 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
       preliminary_probability_.push_back(scores.detection[n]);
     }
   }
+}
+
+bool TrackUpdater::activeDetection(const TrackingGraph& graph, const GraphScores& scores,
+                                   const FrameWindow& window, std::size_t n) const {
+  const DetectionRef& ref = graph.detection_refs[n];
+  const ObjectClass object_class = window.detection(ref.frame_sequence, ref.index).object_class;
+  return scores.detection[n] >=
+         config_.class_node_threshold[classIndex(object_class)].value_or(config_.node_threshold);
 }
 
 void TrackUpdater::appendPreliminary(const FrameWindow& window, std::vector<Track>& out) const {

@@ -47,6 +47,10 @@ struct TrackUpdaterConfig {
   // birth_threshold for one class where set (classes.<name>.birth_threshold): e.g. pedestrians,
   // whom the two-step wait loses most often, born at once while cars keep the two steps.
   std::array<std::optional<float>, kNumObjectClasses> class_birth_threshold{};
+  // node_threshold for one class where set (classes.<name>.node_threshold): under Algorithm 1
+  // it gates births only, so a class whose true detections score low (pedestrians, bicycles)
+  // can start tracks that the common threshold would never allow.
+  std::array<std::optional<float>, kNumObjectClasses> class_node_threshold{};
   // Our option (not in the paper): a single-detection birth whose probability is below this is
   // tentative (tracked and matched as any track, reported only once a second detection joins
   // it), so a low birth threshold starts tracks early without reporting unconfirmed ones.
@@ -130,6 +134,9 @@ class TrackUpdater {
   void addTrack(const FrameWindow& window, const DetectionRef& newest, const DetectionRef* earlier,
                 float classifier_score_sum, double earlier_time, double now, std::uint32_t id = 0);
   double trackScore(double detection_mean, double classifier_mean) const;
+  // Whether detection node n is active: its probability reaches its class's node threshold.
+  bool activeDetection(const TrackingGraph& graph, const GraphScores& scores,
+                       const FrameWindow& window, std::size_t n) const;
 
   TrackUpdaterConfig config_;
   KalmanBank bank_;

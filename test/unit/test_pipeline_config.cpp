@@ -60,7 +60,7 @@ TEST_F(PipelineConfigTest, ExtendsOverridesOnlyTheGivenKeysAndPathsAreRelative) 
         "window_frames: 4\nmodel_path: models/m.pt\nkalman_noise_file: noise.yaml\n"
         "cuda_precision: tf32\n"
         "classes:\n  car: {max_speed: 11.0, track_edge_gate: 3.0}\n  pedestrian: {birth_threshold: "
-        "0.4}\n");
+        "0.4, node_threshold: 0.2}\n");
   fs::create_directories(dir_ / "derived");
   const std::string derived =
       write("derived/child.yaml", "extends: ../base.yaml\nclasses:\n  car: {max_speed: 12.0}\n");
@@ -73,6 +73,9 @@ TEST_F(PipelineConfigTest, ExtendsOverridesOnlyTheGivenKeysAndPathsAreRelative) 
   const auto& births = config.tracker.updater.class_birth_threshold;
   EXPECT_EQ(births[classIndex(ObjectClass::kPedestrian)], 0.4F);    // kept through extends
   EXPECT_FALSE(births[classIndex(ObjectClass::kCar)].has_value());  // updater.birth_threshold
+  const auto& nodes = config.tracker.updater.class_node_threshold;
+  EXPECT_EQ(nodes[classIndex(ObjectClass::kPedestrian)], 0.2F);
+  EXPECT_FALSE(nodes[classIndex(ObjectClass::kCar)].has_value());  // updater.node_threshold
   EXPECT_EQ(config.model_path, (dir_ / "models/m.pt").string());
   EXPECT_DOUBLE_EQ(
       config.tracker.updater.kalman.noise[classIndex(ObjectClass::kCar)].velocity_measurement(1),
@@ -125,8 +128,9 @@ TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
            {"held_back_score_scale: 0\n", "'held_back_score_scale' must be within [1e-06, 1]"},
            {"classes:\n  car: {track_edge_gate: -3}\n", "'track_edge_gate' must be within [0, 50]"},
            {"classes:\n  car: {max_speed: 1e308}\n", "'max_speed' must be within [0, 100]"},
-           {"classes:\n  car: {birth_threshold: 1.5}\n",
-            "'birth_threshold' must be within [0, 1]"}}) {
+           {"classes:\n  car: {birth_threshold: 1.5}\n", "'birth_threshold' must be within [0, 1]"},
+           {"classes:\n  bicycle: {node_threshold: .nan}\n",
+            "'node_threshold' must be within [0, 1], not nan"}}) {
     EXPECT_NE(errorOf(write("range.yaml", yaml)).find(message), std::string::npos) << yaml;
   }
   write("nan_noise.yaml", "classes:\n  car:\n    velocity_measurement: [.nan, 1]\n");

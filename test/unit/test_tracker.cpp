@@ -185,6 +185,24 @@ TEST(Tracker, APerClassBirthThresholdStartsOnlyThatClassAtOnce) {
   EXPECT_EQ(tracker.tracks().size(), 2u);
 }
 
+// classes.<c>.node_threshold: every node at 0.6 is inactive under the common 0.7, so only the
+// class with its own lower threshold starts tracks (in two steps), and its tracks keep updating.
+TEST(Tracker, APerClassNodeThresholdLetsOnlyThatClassStartTracks) {
+  TrackerConfig config = config2Hz();
+  config.updater.node_threshold = 0.7F;
+  config.updater.class_node_threshold[classIndex(ObjectClass::kPedestrian)] = 0.5F;
+  SilentSink sink;
+  Tracker tracker(config, std::make_unique<NodeProbabilityClassifier>(), sink);
+  for (int k = 0; k < 3; ++k) {
+    tracker.step(
+        makeFrame(0.5 * k, {car(1.0 * k, 0.0, 1),
+                            makeDetection(20.0 + 0.5 * k, 0.0, ObjectClass::kPedestrian, 0.8, 2)}));
+  }
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_EQ(tracker.tracks()[0].object_class, ObjectClass::kPedestrian);
+  EXPECT_EQ(tracker.tracks()[0].hits, 3u);
+}
+
 // updater.confirm_threshold: a single-detection birth below it is tracked at once but reported
 // only when a second detection joins it; one that never gets one is never reported.
 TEST(Tracker, TentativeBirthsAreReportedOnlyOnceASecondDetectionConfirmsThem) {
