@@ -68,19 +68,28 @@ def test_the_cpp_padding_is_the_python_padding_and_keeps_the_cpp_scores(model_na
     assert worst <= 1e-5, worst
 
 
-def test_cuda_graphs_give_the_eager_scores_and_fall_back_without_a_gpu(tmp_path) -> None:
+def cuda_against_cpu(tmp_path, seed: int, **options) -> tuple:
+    """A synthetic scene's last graph classified by the shipped model on the CPU and by a
+    classifier asked for CUDA with `options` (the CPU without a GPU): (that classifier, the
+    largest score difference)."""
     import ogr3mot_py
 
     path = tmp_path / "scene.json"
-    write_sequence(generate_scene("pad", 987, SceneConfig(duration_s=2.0, objects=10)), path)
+    write_sequence(generate_scene(f"cuda{seed}", seed, SceneConfig(duration_s=2.0, objects=10)), path)
     graph = ogr3mot_py.generate_graphs(str(path), str(CONFIG))[-1]
     model = str(REPO_ROOT / "models" / "synthetic.pt")
     plain = ogr3mot_py.NmpClassifier(model, "cpu").classify(graph)
-    requested = ogr3mot_py.NmpClassifier(model, "cuda", cuda_graphs=True)
+    requested = ogr3mot_py.NmpClassifier(model, "cuda", **options)
     scores = requested.classify(graph)
-    for head in ("detection", "detection_edge", "track_edge"):
+    heads = ("detection", "detection_edge", "track_edge")
+    for head in heads:
         assert scores[head].shape == plain[head].shape
-        assert abs(scores[head] - plain[head]).max(initial=0.0) <= 1e-5
+    return requested, max(float(abs(scores[h] - plain[h]).max(initial=0.0)) for h in heads)
+
+
+def test_cuda_graphs_give_the_eager_scores_and_fall_back_without_a_gpu(tmp_path) -> None:
+    requested, worst = cuda_against_cpu(tmp_path, 987, cuda_graphs=True)
+    assert worst <= 1e-5
     stats = requested.cuda_graph_stats
     if requested.compute_device == "cpu":  # no GPU (CI): eager on the CPU, nothing captured
         assert stats == {"captured": 0, "replays": 0, "eager_runs": 0, "capture_ms": 0.0}
@@ -89,19 +98,9 @@ def test_cuda_graphs_give_the_eager_scores_and_fall_back_without_a_gpu(tmp_path)
 
 
 def test_tf32_is_fp32_on_the_cpu_and_close_to_it_on_a_gpu(tmp_path) -> None:
-    import ogr3mot_py
-
-    path = tmp_path / "scene.json"
-    write_sequence(generate_scene("tf32", 988, SceneConfig(duration_s=2.0, objects=10)), path)
-    graph = ogr3mot_py.generate_graphs(str(path), str(CONFIG))[-1]
-    model = str(REPO_ROOT / "models" / "synthetic.pt")
-    plain = ogr3mot_py.NmpClassifier(model, "cpu").classify(graph)
-    requested = ogr3mot_py.NmpClassifier(model, "cuda", tf32=True)
-    scores = requested.classify(graph)
+    requested, worst = cuda_against_cpu(tmp_path, 988, tf32=True)
     # On the CPU (CI) the option changes nothing; TF32 rounds the products' inputs to 10 bits.
-    tolerance = 0.0 if requested.compute_device == "cpu" else 5e-2
-    for head in ("detection", "detection_edge", "track_edge"):
-        assert abs(scores[head] - plain[head]).max(initial=0.0) <= tolerance
+    assert worst <= (0.0 if requested.compute_device == "cpu" else 5e-2)
 
 
 def test_a_graph_larger_than_its_buckets_is_refused() -> None:
