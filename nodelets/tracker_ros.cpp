@@ -85,7 +85,8 @@ TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   tf_filter_->registerFailureCallback(boost::bind(
       &TrackerRos::onTransformFailure, this, boost::placeholders::_1, boost::placeholders::_2));
   worker_ = std::thread(&TrackerRos::workerLoop, this);
-  // Last, after the subscription: a client that has seen a report and is connected to the
+  // Last, after the subscription: a client that has seen a report with values (the first comes
+  // from the timer; add() publishes only a placeholder without values) and is connected to the
   // detections topic loses no message (another nodelet of the manager may have connected first).
   diagnostics_.setHardwareID("ogr3mot_tracker");
   diagnostics_.add("tracker", this, &TrackerRos::produceDiagnostics);

@@ -37,8 +37,10 @@ class Soak(unittest.TestCase):
         rospy.wait_for_service("/ogr3mot_tracker/reset", timeout=60.0)
         self.reset = rospy.ServiceProxy("/ogr3mot_tracker/reset", Trigger)
         deadline = time.time() + 30.0
-        # The tracker's first report comes after it has subscribed (the marker nodelet may connect first).
-        while (self.publisher.get_num_connections() == 0 or not self.diagnostics) and time.time() < deadline:
+        # The tracker's first report with values comes after it has subscribed (the marker nodelet may
+        # connect first); diagnostic_updater's placeholder before it has none.
+        while (self.publisher.get_num_connections() == 0 or "messages received" not in self.diagnostics) \
+                and time.time() < deadline:
             time.sleep(0.05)
 
     def read_diagnostics(self, message: DiagnosticArray) -> None:

@@ -64,19 +64,24 @@ class Pipeline : public ::testing::Test {
     // detections stamped with it wait for it in vain.
     tf_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", 100);
     // The marker nodelet subscribes to the detections too, and may connect the manager before
-    // the tracker has subscribed: the tracker's first report says it has.
+    // the tracker has subscribed: the tracker's first report with values says it has, a second
+    // after it advertised the tracks (time for this test's connection to them to complete).
+    // diagnostic_updater's placeholder ("Node starting up", no values) comes at once.
     ASSERT_TRUE(waitFor(
         [&] {
           return detections_.getNumSubscribers() > 0 && tf_.getNumSubscribers() > 0 &&
                  tracks_sub_.getNumPublishers() > 0 && markers_sub_.getNumPublishers() > 0 &&
-                 !diagnosticSummary().empty();
+                 !diagnosticValue("messages received").empty();
         },
         30.0));
   }
 
   // One frame: the sensor sits at x = sensor_x of odom; detections are given in its frame.
+  // A frame that is `answered` is waited for on /tracks before the next goes out: the nodelet
+  // keeps only the newest of the frames that are ready at once (counted as queue_full), so on a
+  // loaded machine a burst would lose frames that this test counts.
   void publish(double t, const std::string& frame, double sensor_x,
-               std::vector<ogr3mot::Detection3D> detections) {
+               std::vector<ogr3mot::Detection3D> detections, bool answered = true) {
     const ros::Time stamp = start_ + ros::Duration(t);
     geometry_msgs::TransformStamped transform;
     transform.header.stamp = stamp;
@@ -92,7 +97,11 @@ class Pipeline : public ::testing::Test {
     message->header.frame_id = frame;
     message->detections = std::move(detections);
     detections_.publish(message);
-    ros::WallDuration(0.05).sleep();
+    if (!answered) return;
+    ++expected_answers_;
+    EXPECT_TRUE(waitFor([&] { return tracks_.size() >= expected_answers_; }, 10.0))
+        << "no answer to the frame at t = " << t << " s; tracker diagnostics: "
+        << diagnosticReport();
   }
 
   // The summary message of the newest tracker status ("" before any).
@@ -104,6 +113,20 @@ class Pipeline : public ::testing::Test {
       }
     }
     return "";
+  }
+
+  // Every key: value of the newest tracker status, for failure messages.
+  std::string diagnosticReport() {
+    const auto received = diagnostics_.all();
+    for (auto it = received.rbegin(); it != received.rend(); ++it) {
+      for (const auto& status : (*it)->status) {
+        if (status.name.find("tracker") == std::string::npos) continue;
+        std::string report = status.message;
+        for (const auto& entry : status.values) report += "; " + entry.key + ": " + entry.value;
+        return report;
+      }
+    }
+    return "none received";
   }
 
   std::string diagnosticValue(const std::string& key) {
@@ -127,6 +150,7 @@ class Pipeline : public ::testing::Test {
   Inbox<visualization_msgs::MarkerArray> markers_;
   Inbox<diagnostic_msgs::DiagnosticArray> diagnostics_;
   ros::Time start_ = ros::Time::now();
+  std::size_t expected_answers_ = 0;
 };
 
 TEST_F(Pipeline, EndToEnd) {
@@ -137,8 +161,7 @@ TEST_F(Pipeline, EndToEnd) {
     const double sensor_x = 4.0 * t;
     publish(t, "lidar", sensor_x, {car(12.0 - sensor_x, 1.0)});
   }
-  ASSERT_TRUE(waitFor([&] { return tracks_.size() >= 6; }, 10.0));
-  EXPECT_EQ(tracks_.size(), 6u);
+  ASSERT_EQ(tracks_.size(), 6u);
   const auto last = tracks_.all().back();
   EXPECT_EQ(last->header.frame_id, "odom");
   EXPECT_EQ(last->header.stamp, start_ + ros::Duration(2.5));
@@ -155,13 +178,13 @@ TEST_F(Pipeline, EndToEnd) {
                                            car(12.0 - 12.0, 1.0)};
   bad[1].label = "spaceship";
   publish(3.0, "lidar", 12.0, bad);
-  publish(3.5, "nowhere", 14.0, {car(1.0, 1.0)});
+  publish(3.5, "nowhere", 14.0, {car(1.0, 1.0)}, false);
   publish(4.0, "odom", 16.0, {});
-  ASSERT_TRUE(waitFor([&] { return tracks_.size() >= 8; }, 10.0));
+  ASSERT_EQ(tracks_.size(), 8u);
 
   // 3. The car stays unseen: its track ends (1.5 s) and its markers are deleted.
   for (double t = 4.5; t <= 6.0; t += 0.5) publish(t, "odom", 4.0 * t, {});
-  ASSERT_TRUE(waitFor([&] { return tracks_.size() >= 12; }, 10.0));
+  ASSERT_EQ(tracks_.size(), 12u);
   EXPECT_TRUE(tracks_.all().back()->tracks.empty());
   const auto deleted = [&] {
     for (const auto& array : markers_.all()) {
@@ -181,7 +204,7 @@ TEST_F(Pipeline, EndToEnd) {
   publish(7.0, "odom", 0.0, {car(30.5, 0.0)});
   publish(1.5, "odom", 0.0, {car(30.0, 0.0)});
   publish(2.0, "odom", 0.0, {car(30.5, 0.0)});
-  ASSERT_TRUE(waitFor([&] { return tracks_.size() >= 16; }, 10.0));
+  ASSERT_EQ(tracks_.size(), 16u);
   EXPECT_EQ(tracks_.all().back()->tracks.size(), 1u);  // re-initialised on the new timeline
 
   // The reset service drops the tracks: the next answer has none, although the car is seen.
@@ -193,12 +216,12 @@ TEST_F(Pipeline, EndToEnd) {
     for (const auto& track : array->tracks) ids_before_reset.insert(track.id);
   }
   publish(2.5, "odom", 0.0, {car(31.0, 0.0)});
-  ASSERT_TRUE(waitFor([&] { return tracks_.size() >= 17; }, 10.0));
+  ASSERT_EQ(tracks_.size(), 17u);
   EXPECT_TRUE(tracks_.all().back()->tracks.empty());
   // The id contract: a track after the resets (time jump and service) has an id never seen before.
   publish(3.0, "odom", 0.0, {car(31.5, 0.0)});
   publish(3.5, "odom", 0.0, {car(32.0, 0.0)});
-  ASSERT_TRUE(waitFor([&] { return tracks_.size() >= 19; }, 10.0));
+  ASSERT_EQ(tracks_.size(), 19u);
   ASSERT_EQ(tracks_.all().back()->tracks.size(), 1u);
   EXPECT_EQ(ids_before_reset.count(tracks_.all().back()->tracks[0].id), 0u);
 
