@@ -148,6 +148,7 @@ if(OGR3MOT_WITH_CORE)
     src/kalman_bank.cpp
     src/oracle_classifier.cpp
     src/pipeline_config.cpp
+    src/residual_tracks.cpp
     src/sequence_io.cpp
     src/track_record.cpp
     src/track_updater.cpp

@@ -7,6 +7,9 @@ reset_on_jump_back: 1.0       # a frame this much older than the last resets the
 output_coasting_tracks: true  # also report tracks not matched in the newest frame (docs/benchmarks.md)
 held_back_score_scale: 1.0    # ours: coasting and preliminary outputs' tracking_score times this
 min_score: 0.0                # detections below this score never reach the graph
+residual_tracks:              # ours: the detections no track took, as low-score tracks (docs/parameters.md)
+  report: false
+  score_scale: 0.01           # their tracking_score: mean detector score times this
 validator:                    # implausible detections are rejected (counted: out_of_bounds)
   max_range: 500.0            # m from the ego
   max_box_size: 50.0          # m, any box dimension

@@ -199,6 +199,11 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
                   config.cuda_precision);
   if (config.model_path != previous_model) config.model_path = besideFile(path, config.model_path);
 
+  Section residual = root.child("residual_tracks");
+  residual.read("report", tracker.residual.report);
+  residual.readInRange("score_scale", tracker.residual.score_scale, 1e-6, 1.0);
+  residual.finish();
+
   Section validator = root.child("validator");
   validator.readInRange("max_range", tracker.validator.max_range, 1.0, 1e4);
   validator.readInRange("max_box_size", tracker.validator.max_box_size, 0.1, 1e3);

@@ -62,9 +62,11 @@ void TrackUpdater::apply(const TrackingGraph& graph, const GraphScores& scores,
   last_terminated_ = 0;
   last_initialised_ = 0;
   last_refused_births_ = 0;
+  unclaimed_newest_.clear();
   if (window.empty()) return;
   assignDetections(graph, scores, window);
   initialiseTracks(graph, scores, window);
+  collectUnclaimed(graph);
   terminateTracks(window.newest().timestamp);
   recordPosteriors(window);
 }
@@ -308,8 +310,18 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
     }
     preliminary_.push_back(ref);
     if (config_.output_preliminary) {
+      used_[n] = true;  // reported under its future id: claimed (collectUnclaimed)
       preliminary_ids_.push_back(next_id_++);
       preliminary_probability_.push_back(scores.detection[n]);
+    }
+  }
+}
+
+void TrackUpdater::collectUnclaimed(const TrackingGraph& graph) {
+  const std::int64_t newest_slot = graph.num_frames - 1;
+  for (std::size_t n = 0; n < graph.numDetections(); ++n) {
+    if (graph.detection_frame[n] == newest_slot && !used_[n]) {
+      unclaimed_newest_.push_back(static_cast<std::size_t>(graph.detection_refs[n].index));
     }
   }
 }

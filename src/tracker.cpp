@@ -33,13 +33,15 @@ Tracker::Tracker(TrackerConfig config, std::unique_ptr<Classifier> classifier, L
       budget_(config_.budget),
       window_(config_.window_frames),
       builder_(config_.graph),
-      updater_(config_.updater) {
+      updater_(config_.updater),
+      residual_(config_.residual, config_.graph.gates) {
   if (!classifier_) throw std::invalid_argument("Tracker needs a classifier");
 }
 
 void Tracker::reset() {
   window_.clear();
   updater_.reset();
+  residual_.reset();
   output_.clear();
   has_last_ = false;
 }
@@ -129,7 +131,8 @@ FrameOutcome Tracker::step(const Frame& frame) {
   if (config_.graph.use_velocity) countDetectionsWithoutVelocity();
 
   const Clock::time_point build_start = Clock::now();
-  if (has_last_) updater_.predict(frame.timestamp - last_timestamp_);
+  const double dt = has_last_ ? frame.timestamp - last_timestamp_ : 0.0;
+  if (has_last_) updater_.predict(dt);
   window_.push(next_sequence_++, validated_);
   builder_.build(window_, updater_.tracks(), graph_);
   counters_.edges_over_budget = builder_.droppedEdges();
@@ -166,6 +169,11 @@ FrameOutcome Tracker::step(const Frame& frame) {
   updater_.appendPreliminary(window_, output_);
   for (std::size_t i = first_preliminary; i < output_.size(); ++i) {
     output_[i].tracking_score *= config_.held_back_score_scale;
+  }
+  if (config_.residual.report) {
+    residual_.step(
+        validated_.detections, updater_.unclaimedNewest(), dt, [this] { return updater_.newId(); },
+        output_);
   }
   times_.update += secondsSince(update_start);
   ++times_.frames;

@@ -98,6 +98,11 @@ class TrackUpdater {
   // Newest-frame detections waiting for confirmation in the next step.
   const std::vector<DetectionRef>& preliminary() const { return preliminary_; }
   const std::vector<TrackAssignment>& lastAssignments() const { return assignments_; }
+  // The newest frame's detections (indices into it) that no track took in the last step and
+  // that are not reported as preliminaries (output_preliminary): what ResidualTracks reports.
+  const std::vector<std::size_t>& unclaimedNewest() const { return unclaimed_newest_; }
+  // An id from the tracks' id space that no track will get (for what is reported beside them).
+  std::uint32_t newId() { return next_id_++; }
   std::size_t lastTerminated() const { return last_terminated_; }
   std::size_t lastInitialised() const { return last_initialised_; }
   std::size_t lastRefusedBirths() const { return last_refused_births_; }  // over max_tracks
@@ -128,6 +133,7 @@ class TrackUpdater {
                         const FrameWindow& window);
   void terminateTracks(double now);
   void recordPosteriors(const FrameWindow& window);
+  void collectUnclaimed(const TrackingGraph& graph);
   // A new track from its newest detection and, after the two-step initialisation, the earlier
   // one (nullptr: a single-detection birth).
   // `id` 0 takes the next free id.
@@ -152,6 +158,7 @@ class TrackUpdater {
   ActiveEdgeSet active_edges_;
   AssignmentSearch search_;
   std::vector<bool> used_;
+  std::vector<std::size_t> unclaimed_newest_;
   std::vector<std::uint32_t> reserved_id_;
   std::vector<TrackAssignment> assignments_;
   std::vector<AssignmentCandidate> candidates_;

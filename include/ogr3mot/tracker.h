@@ -11,6 +11,7 @@
 #include "ogr3mot/frame_window.h"
 #include "ogr3mot/graph_builder.h"
 #include "ogr3mot/log_sink.h"
+#include "ogr3mot/residual_tracks.h"
 #include "ogr3mot/track.h"
 #include "ogr3mot/track_updater.h"
 
@@ -29,6 +30,7 @@ struct TrackerConfig {
   // unconfirmed preliminary ranks last and a confirmed one lowers only short tracks' means.
   // 1 = scored like updated tracks.
   double held_back_score_scale = 1.0;
+  ResidualTracksConfig residual;
   DetectionValidatorConfig validator;
   DuplicateSuppressorConfig duplicates;
   FrameBudgetConfig budget;
@@ -127,6 +129,7 @@ class Tracker {
   FrameWindow window_;
   GraphBuilder builder_;
   TrackUpdater updater_;
+  ResidualTracks residual_;
   TrackingGraph graph_;
   GraphScores scores_;
   Frame validated_;

@@ -100,8 +100,8 @@ class Pipeline : public ::testing::Test {
     if (!answered) return;
     ++expected_answers_;
     EXPECT_TRUE(waitFor([&] { return tracks_.size() >= expected_answers_; }, 10.0))
-        << "no answer to the frame at t = " << t << " s; tracker diagnostics: "
-        << diagnosticReport();
+        << "no answer to the frame at t = " << t
+        << " s; tracker diagnostics: " << diagnosticReport();
   }
 
   // The summary message of the newest tracker status ("" before any).

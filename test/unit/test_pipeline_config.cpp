@@ -51,6 +51,8 @@ TEST_F(PipelineConfigTest, ShippedConfigsLoad) {
   EXPECT_FALSE(kitti.tracker.graph.use_velocity);
   EXPECT_FALSE(kitti.tracker.output_coasting_tracks);
   EXPECT_TRUE(nuscenes.tracker.output_coasting_tracks);
+  EXPECT_FALSE(nuscenes.tracker.residual.report);  // off unless a config turns it on
+  EXPECT_DOUBLE_EQ(nuscenes.tracker.residual.score_scale, 0.01);
   EXPECT_DOUBLE_EQ(kitti.tracker.graph.gates[classIndex(ObjectClass::kBus)].detection_margin, 3.0);
 }
 
@@ -58,7 +60,7 @@ TEST_F(PipelineConfigTest, ExtendsOverridesOnlyTheGivenKeysAndPathsAreRelative) 
   write("noise.yaml", "classes:\n  car:\n    velocity_measurement: [0.7, 0.8]\n");
   write("base.yaml",
         "window_frames: 4\nmodel_path: models/m.pt\nkalman_noise_file: noise.yaml\n"
-        "cuda_precision: tf32\n"
+        "cuda_precision: tf32\nresidual_tracks: {report: true}\n"
         "classes:\n  car: {max_speed: 11.0, track_edge_gate: 3.0}\n  pedestrian: {birth_threshold: "
         "0.4, node_threshold: 0.2}\n");
   fs::create_directories(dir_ / "derived");
@@ -67,6 +69,7 @@ TEST_F(PipelineConfigTest, ExtendsOverridesOnlyTheGivenKeysAndPathsAreRelative) 
   const PipelineConfig config = loadPipelineConfig(derived);
   EXPECT_EQ(config.tracker.window_frames, 4u);
   EXPECT_EQ(config.cuda_precision, CudaPrecision::kTf32);
+  EXPECT_TRUE(config.tracker.residual.report);
   const ClassGate& car = config.tracker.graph.gates[classIndex(ObjectClass::kCar)];
   EXPECT_DOUBLE_EQ(car.max_speed, 12.0);
   EXPECT_DOUBLE_EQ(car.track_edge_gate, 3.0);
@@ -126,6 +129,8 @@ TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
            {"updater:\n  max_time_since_update: -1\n", "'max_time_since_update' must be within"},
            {"min_score: 2\n", "'min_score' must be within [0, 1], not 2"},
            {"held_back_score_scale: 0\n", "'held_back_score_scale' must be within [1e-06, 1]"},
+           {"residual_tracks: {score_scale: 2}\n", "'score_scale' must be within [1e-06, 1]"},
+           {"residual_tracks: {reprot: true}\n", "unknown key 'reprot'"},
            {"classes:\n  car: {track_edge_gate: -3}\n", "'track_edge_gate' must be within [0, 50]"},
            {"classes:\n  car: {max_speed: 1e308}\n", "'max_speed' must be within [0, 100]"},
            {"classes:\n  car: {birth_threshold: 1.5}\n", "'birth_threshold' must be within [0, 1]"},

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "ogr3mot/detection.h"
+#include "ogr3mot/graph_builder.h"
+#include "ogr3mot/object_class.h"
+#include "ogr3mot/track.h"
+
+namespace ogr3mot {
+
+// Our option (not in the paper): the detections that no track took, reported as tracks of their
+// own below every real track. AMOTA scores a recall level the results never reach as 0, and
+// only boxes that keep their id count toward the reachable recall; so the detections the model
+// kept out of tracks (late starts, objects never tracked) are linked frame to frame and
+// reported at a small fraction of their score (docs/benchmarks.md, thirteenth round). They
+// never enter the graph: the tracks themselves do not change.
+struct ResidualTracksConfig {
+  bool report = false;
+  double score_scale = 0.01;  // tracking_score = mean detector score of the linked boxes x this
+};
+
+class ResidualTracks {
+ public:
+  // Links within the graph's detection-edge gate of each class (max_speed * dt + margin).
+  ResidualTracks(ResidualTracksConfig config,
+                 const std::array<ClassGate, kNumObjectClasses>& gates);
+
+  // One frame, `dt` seconds after the last: `unclaimed` indexes the frame's detections that no
+  // track took. Each gets the id of the nearest residual of its class in the last frame within
+  // the gate (nearest pairs first, each once), else a new id from `new_id`; one Track per
+  // detection is appended to `out`.
+  void step(const std::vector<Detection>& detections, const std::vector<std::size_t>& unclaimed,
+            double dt, const std::function<std::uint32_t()>& new_id, std::vector<Track>& out);
+  void reset() { last_.clear(); }
+  const ResidualTracksConfig& config() const { return config_; }
+
+ private:
+  struct Residual {
+    std::uint32_t id = 0;
+    ObjectClass object_class = ObjectClass::kCar;
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+    double score_sum = 0.0;
+    std::uint32_t hits = 0;
+    double age = 0.0;
+  };
+  struct Link {
+    double distance;
+    std::size_t current;  // position in `unclaimed`
+    std::size_t last;     // position in last_
+  };
+
+  ResidualTracksConfig config_;
+  std::array<ClassGate, kNumObjectClasses> gates_;
+  std::vector<Residual> last_;
+  std::vector<Residual> current_;
+  std::vector<Link> links_;
+};
+
+}  // namespace ogr3mot
