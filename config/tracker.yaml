@@ -10,6 +10,7 @@ min_score: 0.0                # detections below this score never reach the grap
 residual_tracks:              # ours: the detections no track took, as low-score tracks (docs/parameters.md)
   report: false
   score_scale: 0.01           # their tracking_score: mean detector score times this
+  keep_id_at_birth: false     # a track born from a residual preliminary keeps the residual's id
 validator:                    # implausible detections are rejected (counted: out_of_bounds)
   max_range: 500.0            # m from the ego
   max_box_size: 50.0          # m, any box dimension

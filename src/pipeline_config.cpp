@@ -202,6 +202,7 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   Section residual = root.child("residual_tracks");
   residual.read("report", tracker.residual.report);
   residual.readInRange("score_scale", tracker.residual.score_scale, 1e-6, 1.0);
+  residual.read("keep_id_at_birth", tracker.residual.keep_id_at_birth);
   residual.finish();
 
   Section validator = root.child("validator");

@@ -41,6 +41,7 @@ void ResidualTracks::step(const std::vector<Detection>& detections,
     Residual& residual = current_[c];
     if (residual.hits == 0) residual.id = new_id();
     residual.object_class = detection.object_class;
+    residual.detection = unclaimed[c];
     residual.position = detection.box.center.head<2>();
     residual.score_sum += detection.score;
     ++residual.hits;
@@ -56,6 +57,21 @@ void ResidualTracks::step(const std::vector<Detection>& detections,
     out.push_back(track);
   }
   std::swap(last_, current_);
+}
+
+std::optional<std::uint32_t> ResidualTracks::idOf(std::size_t index) const {
+  for (const Residual& residual : last_) {
+    if (residual.detection == index) return residual.id;
+  }
+  return std::nullopt;
+}
+
+void ResidualTracks::retire(const std::vector<std::uint32_t>& ids) {
+  last_.erase(std::remove_if(last_.begin(), last_.end(),
+                             [&](const Residual& residual) {
+                               return std::find(ids.begin(), ids.end(), residual.id) != ids.end();
+                             }),
+              last_.end());
 }
 
 }  // namespace ogr3mot

@@ -334,7 +334,14 @@ bool TrackUpdater::activeDetection(const TrackingGraph& graph, const GraphScores
          config_.class_node_threshold[classIndex(object_class)].value_or(config_.node_threshold);
 }
 
+void TrackUpdater::reservePreliminaryId(std::size_t p, std::uint32_t id) {
+  if (preliminary_ids_.size() != preliminary_.size())
+    preliminary_ids_.assign(preliminary_.size(), 0);
+  preliminary_ids_.at(p) = id;
+}
+
 void TrackUpdater::appendPreliminary(const FrameWindow& window, std::vector<Track>& out) const {
+  if (!config_.output_preliminary) return;  // preliminary_ids_ may hold residual ids
   for (std::size_t p = 0; p < preliminary_ids_.size(); ++p) {
     const Detection& detection =
         window.detection(preliminary_[p].frame_sequence, preliminary_[p].index);

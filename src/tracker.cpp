@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -42,6 +43,7 @@ void Tracker::reset() {
   window_.clear();
   updater_.reset();
   residual_.reset();
+  reserved_ids_.clear();
   output_.clear();
   has_last_ = false;
 }
@@ -99,6 +101,36 @@ void Tracker::countRefusedBirths() {
                                   "as births over budget); every track already held goes on");
   }
   counters_.births_over_budget += refused;
+}
+
+void Tracker::reportResiduals(double dt) {
+  const bool keep_ids = config_.residual.keep_id_at_birth && !config_.updater.output_preliminary;
+  if (keep_ids) {
+    // Last step's preliminaries that this step confirmed hold their residual ids now: those
+    // chains end here.
+    std::vector<std::uint32_t> born;
+    for (const std::uint32_t id : reserved_ids_) {
+      const auto& records = updater_.tracks();
+      if (std::any_of(records.begin(), records.end(),
+                      [id](const TrackRecord& record) { return record.id == id; })) {
+        born.push_back(id);
+      }
+    }
+    residual_.retire(born);
+  }
+  residual_.step(
+      validated_.detections, updater_.unclaimedNewest(), dt, [this] { return updater_.newId(); },
+      output_);
+  reserved_ids_.clear();
+  if (!keep_ids) return;
+  const std::vector<DetectionRef>& preliminary = updater_.preliminary();
+  for (std::size_t p = 0; p < preliminary.size(); ++p) {
+    const std::optional<std::uint32_t> id =
+        residual_.idOf(static_cast<std::size_t>(preliminary[p].index));
+    if (!id) continue;
+    updater_.reservePreliminaryId(p, *id);
+    reserved_ids_.push_back(*id);
+  }
 }
 
 FrameOutcome Tracker::step(const Frame& frame) {
@@ -170,11 +202,7 @@ FrameOutcome Tracker::step(const Frame& frame) {
   for (std::size_t i = first_preliminary; i < output_.size(); ++i) {
     output_[i].tracking_score *= config_.held_back_score_scale;
   }
-  if (config_.residual.report) {
-    residual_.step(
-        validated_.detections, updater_.unclaimedNewest(), dt, [this] { return updater_.newId(); },
-        output_);
-  }
+  if (config_.residual.report) reportResiduals(dt);
   times_.update += secondsSince(update_start);
   ++times_.frames;
 

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "ogr3mot/detection.h"
@@ -21,6 +22,9 @@ namespace ogr3mot {
 struct ResidualTracksConfig {
   bool report = false;
   double score_scale = 0.01;  // tracking_score = mean detector score of the linked boxes x this
+  // A track born from a preliminary detection that was reported as a residual takes that
+  // residual's id (its earlier frames then count as its own), and the residual chain ends.
+  bool keep_id_at_birth = false;
 };
 
 class ResidualTracks {
@@ -36,6 +40,11 @@ class ResidualTracks {
   void step(const std::vector<Detection>& detections, const std::vector<std::size_t>& unclaimed,
             double dt, const std::function<std::uint32_t()>& new_id, std::vector<Track>& out);
   void reset() { last_.clear(); }
+  // The id the last step gave to detection `index` of its frame, if it was a residual.
+  std::optional<std::uint32_t> idOf(std::size_t index) const;
+  // Ends the chains of these ids (their objects are tracks now): the next step links nothing to
+  // them.
+  void retire(const std::vector<std::uint32_t>& ids);
   const ResidualTracksConfig& config() const { return config_; }
 
  private:
@@ -46,6 +55,7 @@ class ResidualTracks {
     double score_sum = 0.0;
     std::uint32_t hits = 0;
     double age = 0.0;
+    std::size_t detection = 0;  // its detection's index in the frame of the last step
   };
   struct Link {
     double distance;

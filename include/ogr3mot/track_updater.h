@@ -103,6 +103,9 @@ class TrackUpdater {
   const std::vector<std::size_t>& unclaimedNewest() const { return unclaimed_newest_; }
   // An id from the tracks' id space that no track will get (for what is reported beside them).
   std::uint32_t newId() { return next_id_++; }
+  // Preliminary `p` (of preliminary()) was reported under `id` (a residual track): if the next
+  // step confirms it, its track takes that id.
+  void reservePreliminaryId(std::size_t p, std::uint32_t id);
   std::size_t lastTerminated() const { return last_terminated_; }
   std::size_t lastInitialised() const { return last_initialised_; }
   std::size_t lastRefusedBirths() const { return last_refused_births_; }  // over max_tracks

@@ -119,6 +119,9 @@ class Tracker {
  private:
   void countDetectionsWithoutVelocity();
   void countRefusedBirths();
+  // ResidualTracks' step; with keep_id_at_birth, hands this step's preliminaries their residual
+  // ids and ends the chains whose preliminaries were confirmed.
+  void reportResiduals(double dt);
 
   TrackerConfig config_;
   std::unique_ptr<Classifier> classifier_;
@@ -130,6 +133,7 @@ class Tracker {
   GraphBuilder builder_;
   TrackUpdater updater_;
   ResidualTracks residual_;
+  std::vector<std::uint32_t> reserved_ids_;  // residual ids handed to the last preliminaries
   TrackingGraph graph_;
   GraphScores scores_;
   Frame validated_;

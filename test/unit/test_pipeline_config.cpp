@@ -60,7 +60,7 @@ TEST_F(PipelineConfigTest, ExtendsOverridesOnlyTheGivenKeysAndPathsAreRelative) 
   write("noise.yaml", "classes:\n  car:\n    velocity_measurement: [0.7, 0.8]\n");
   write("base.yaml",
         "window_frames: 4\nmodel_path: models/m.pt\nkalman_noise_file: noise.yaml\n"
-        "cuda_precision: tf32\nresidual_tracks: {report: true}\n"
+        "cuda_precision: tf32\nresidual_tracks: {report: true, keep_id_at_birth: true}\n"
         "classes:\n  car: {max_speed: 11.0, track_edge_gate: 3.0}\n  pedestrian: {birth_threshold: "
         "0.4, node_threshold: 0.2}\n");
   fs::create_directories(dir_ / "derived");
@@ -70,6 +70,7 @@ TEST_F(PipelineConfigTest, ExtendsOverridesOnlyTheGivenKeysAndPathsAreRelative) 
   EXPECT_EQ(config.tracker.window_frames, 4u);
   EXPECT_EQ(config.cuda_precision, CudaPrecision::kTf32);
   EXPECT_TRUE(config.tracker.residual.report);
+  EXPECT_TRUE(config.tracker.residual.keep_id_at_birth);
   const ClassGate& car = config.tracker.graph.gates[classIndex(ObjectClass::kCar)];
   EXPECT_DOUBLE_EQ(car.max_speed, 12.0);
   EXPECT_DOUBLE_EQ(car.track_edge_gate, 3.0);

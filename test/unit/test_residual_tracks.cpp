@@ -140,3 +140,31 @@ TEST(Tracker, ReportedPreliminariesAreNotResidual) {
   ASSERT_EQ(tracker.tracks().size(), 1u);
   EXPECT_NEAR(tracker.tracks()[0].tracking_score, 0.9, 1e-12);  // the preliminary, not a residual
 }
+
+TEST(Tracker, WithKeepIdAtBirthATrackTakesTheIdOfTheResidualItsPreliminaryWas) {
+  NullSink sink;
+  TrackerConfig config;
+  config.graph.use_velocity = false;
+  const auto ids_over_time = [&](bool keep) {
+    config.residual = {true, 0.01, keep};
+    Tracker tracker(config, std::make_unique<OracleClassifier>(), sink);
+    std::vector<std::vector<Track>> outputs;
+    for (int k = 0; k < 3; ++k) {
+      tracker.step(makeFrame(0.5 * k, {makeDetection(k, 0, ObjectClass::kCar, 0.9, 1)}));
+      outputs.push_back(tracker.tracks());
+    }
+    return outputs;
+  };
+  const auto kept = ids_over_time(true);
+  // Frame 0: the preliminary, reported as a residual; then the track under the same id, alone.
+  ASSERT_EQ(kept[0].size(), 1u);
+  EXPECT_NEAR(kept[0][0].tracking_score, 0.009, 1e-12);
+  for (std::size_t k = 1; k < kept.size(); ++k) {
+    ASSERT_EQ(kept[k].size(), 1u) << "frame " << k;
+    EXPECT_EQ(kept[k][0].id, kept[0][0].id);
+    EXPECT_NEAR(kept[k][0].tracking_score, 0.9, 1e-12);
+  }
+  const auto fresh = ids_over_time(false);
+  ASSERT_EQ(fresh[1].size(), 1u);
+  EXPECT_NE(fresh[1][0].id, fresh[0][0].id);  // without it: a new id at birth
+}
