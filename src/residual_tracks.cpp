@@ -29,10 +29,10 @@ void ResidualTracks::step(const std::vector<Detection>& detections,
     return a.current != b.current ? a.current < b.current : a.last < b.last;
   });
   current_.assign(unclaimed.size(), Residual{});
-  std::vector<bool> last_taken(last_.size(), false);
+  last_taken_.assign(last_.size(), false);
   for (const Link& link : links_) {
-    if (current_[link.current].hits > 0 || last_taken[link.last]) continue;
-    last_taken[link.last] = true;
+    if (current_[link.current].hits > 0 || last_taken_[link.last]) continue;
+    last_taken_[link.last] = true;
     current_[link.current] = last_[link.last];
     current_[link.current].age += dt;
   }

@@ -62,11 +62,9 @@ void TrackUpdater::apply(const TrackingGraph& graph, const GraphScores& scores,
   last_terminated_ = 0;
   last_initialised_ = 0;
   last_refused_births_ = 0;
-  unclaimed_newest_.clear();
   if (window.empty()) return;
   assignDetections(graph, scores, window);
   initialiseTracks(graph, scores, window);
-  collectUnclaimed(graph);
   terminateTracks(window.newest().timestamp);
   recordPosteriors(window);
 }
@@ -310,18 +308,21 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
     }
     preliminary_.push_back(ref);
     if (config_.output_preliminary) {
-      used_[n] = true;  // reported under its future id: claimed (collectUnclaimed)
+      used_[n] = true;  // reported under its future id: claimed (unclaimedNewest)
       preliminary_ids_.push_back(next_id_++);
       preliminary_probability_.push_back(scores.detection[n]);
     }
   }
 }
 
-void TrackUpdater::collectUnclaimed(const TrackingGraph& graph) {
+void TrackUpdater::unclaimedNewest(const TrackingGraph& graph,
+                                   std::vector<std::size_t>& out) const {
+  out.clear();
+  if (used_.size() != graph.numDetections()) return;  // no step on this graph
   const std::int64_t newest_slot = graph.num_frames - 1;
   for (std::size_t n = 0; n < graph.numDetections(); ++n) {
     if (graph.detection_frame[n] == newest_slot && !used_[n]) {
-      unclaimed_newest_.push_back(static_cast<std::size_t>(graph.detection_refs[n].index));
+      out.push_back(static_cast<std::size_t>(graph.detection_refs[n].index));
     }
   }
 }

@@ -118,9 +118,9 @@ void Tracker::reportResiduals(double dt) {
     }
     residual_.retire(born);
   }
+  updater_.unclaimedNewest(graph_, unclaimed_);
   residual_.step(
-      validated_.detections, updater_.unclaimedNewest(), dt, [this] { return updater_.newId(); },
-      output_);
+      validated_.detections, unclaimed_, dt, [this] { return updater_.newId(); }, output_);
   reserved_ids_.clear();
   if (!keep_ids) return;
   const std::vector<DetectionRef>& preliminary = updater_.preliminary();

@@ -68,6 +68,7 @@ class ResidualTracks {
   std::vector<Residual> last_;
   std::vector<Residual> current_;
   std::vector<Link> links_;
+  std::vector<bool> last_taken_;  // scratch of step(): last_ entries already linked
 };
 
 }  // namespace ogr3mot

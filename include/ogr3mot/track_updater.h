@@ -98,9 +98,10 @@ class TrackUpdater {
   // Newest-frame detections waiting for confirmation in the next step.
   const std::vector<DetectionRef>& preliminary() const { return preliminary_; }
   const std::vector<TrackAssignment>& lastAssignments() const { return assignments_; }
-  // The newest frame's detections (indices into it) that no track took in the last step and
-  // that are not reported as preliminaries (output_preliminary): what ResidualTracks reports.
-  const std::vector<std::size_t>& unclaimedNewest() const { return unclaimed_newest_; }
+  // The newest frame's detections (indices into it) that no track took in the last step on
+  // `graph` and that are not reported as preliminaries (output_preliminary): what ResidualTracks
+  // reports. Computed on demand, so a tracker without residual tracks pays nothing.
+  void unclaimedNewest(const TrackingGraph& graph, std::vector<std::size_t>& out) const;
   // An id from the tracks' id space that no track will get (for what is reported beside them).
   std::uint32_t newId() { return next_id_++; }
   // Preliminary `p` (of preliminary()) was reported under `id` (a residual track): if the next
@@ -136,7 +137,6 @@ class TrackUpdater {
                         const FrameWindow& window);
   void terminateTracks(double now);
   void recordPosteriors(const FrameWindow& window);
-  void collectUnclaimed(const TrackingGraph& graph);
   // A new track from its newest detection and, after the two-step initialisation, the earlier
   // one (nullptr: a single-detection birth).
   // `id` 0 takes the next free id.
@@ -161,7 +161,6 @@ class TrackUpdater {
   ActiveEdgeSet active_edges_;
   AssignmentSearch search_;
   std::vector<bool> used_;
-  std::vector<std::size_t> unclaimed_newest_;
   std::vector<std::uint32_t> reserved_id_;
   std::vector<TrackAssignment> assignments_;
   std::vector<AssignmentCandidate> candidates_;

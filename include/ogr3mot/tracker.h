@@ -134,6 +134,7 @@ class Tracker {
   TrackUpdater updater_;
   ResidualTracks residual_;
   std::vector<std::uint32_t> reserved_ids_;  // residual ids handed to the last preliminaries
+  std::vector<std::size_t> unclaimed_;       // scratch: the newest detections no track took
   TrackingGraph graph_;
   GraphScores scores_;
   Frame validated_;
