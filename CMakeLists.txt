@@ -145,6 +145,7 @@ if(OGR3MOT_WITH_CORE)
     src/frame_window.cpp
     src/graph_builder.cpp
     src/heuristic_classifier.cpp
+    src/id_continuity.cpp
     src/kalman_bank.cpp
     src/oracle_classifier.cpp
     src/pipeline_config.cpp

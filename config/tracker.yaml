@@ -11,6 +11,9 @@ residual_tracks:              # ours: the detections no track took, as low-score
   report: false
   score_scale: 0.01           # their tracking_score: mean detector score times this
   keep_id_at_birth: false     # a track born from a residual preliminary keeps the residual's id
+id_continuity:                # ours: a new id takes a vanished reported id nearby (docs/parameters.md)
+  enabled: false
+  max_gap: 0.35               # s an id may be unreported and still pass on
 validator:                    # implausible detections are rejected (counted: out_of_bounds)
   max_range: 500.0            # m from the ego
   max_box_size: 50.0          # m, any box dimension

@@ -204,6 +204,10 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   residual.readInRange("score_scale", tracker.residual.score_scale, 1e-6, 1.0);
   residual.read("keep_id_at_birth", tracker.residual.keep_id_at_birth);
   residual.finish();
+  Section continuity = root.child("id_continuity");
+  continuity.read("enabled", tracker.id_continuity.enabled);
+  continuity.readInRange("max_gap", tracker.id_continuity.max_gap, 0.01, 10.0);
+  continuity.finish();
 
   Section validator = root.child("validator");
   validator.readInRange("max_range", tracker.validator.max_range, 1.0, 1e4);

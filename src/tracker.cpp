@@ -35,7 +35,8 @@ Tracker::Tracker(TrackerConfig config, std::unique_ptr<Classifier> classifier, L
       window_(config_.window_frames),
       builder_(config_.graph),
       updater_(config_.updater),
-      residual_(config_.residual, config_.graph.gates) {
+      residual_(config_.residual, config_.graph.gates),
+      ids_(config_.id_continuity, config_.graph.gates) {
   if (!classifier_) throw std::invalid_argument("Tracker needs a classifier");
 }
 
@@ -43,6 +44,7 @@ void Tracker::reset() {
   window_.clear();
   updater_.reset();
   residual_.reset();
+  ids_.reset();
   reserved_ids_.clear();
   output_.clear();
   has_last_ = false;
@@ -203,6 +205,11 @@ FrameOutcome Tracker::step(const Frame& frame) {
     output_[i].tracking_score *= config_.held_back_score_scale;
   }
   if (config_.residual.report) reportResiduals(dt);
+  if (config_.id_continuity.enabled) {
+    // An internal id can come back after its longest coast (then it is terminated).
+    ids_.apply(frame.timestamp,
+               updater_.config().max_time_since_update + config_.id_continuity.max_gap, output_);
+  }
   times_.update += secondsSince(update_start);
   ++times_.frames;
 

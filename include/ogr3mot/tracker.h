@@ -10,6 +10,7 @@
 #include "ogr3mot/frame_budget.h"
 #include "ogr3mot/frame_window.h"
 #include "ogr3mot/graph_builder.h"
+#include "ogr3mot/id_continuity.h"
 #include "ogr3mot/log_sink.h"
 #include "ogr3mot/residual_tracks.h"
 #include "ogr3mot/track.h"
@@ -31,6 +32,7 @@ struct TrackerConfig {
   // 1 = scored like updated tracks.
   double held_back_score_scale = 1.0;
   ResidualTracksConfig residual;
+  IdContinuityConfig id_continuity;
   DetectionValidatorConfig validator;
   DuplicateSuppressorConfig duplicates;
   FrameBudgetConfig budget;
@@ -133,6 +135,7 @@ class Tracker {
   GraphBuilder builder_;
   TrackUpdater updater_;
   ResidualTracks residual_;
+  IdContinuity ids_;
   std::vector<std::uint32_t> reserved_ids_;  // residual ids handed to the last preliminaries
   std::vector<std::size_t> unclaimed_;       // scratch: the newest detections no track took
   TrackingGraph graph_;
