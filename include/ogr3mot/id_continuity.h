@@ -47,8 +47,8 @@ class IdContinuity {
   };
   struct Handover {
     double distance;
-    std::size_t track;      // position in the frame's tracks
-    std::uint32_t reported; // the vanished reported id
+    std::size_t track;       // position in the frame's tracks
+    std::uint32_t reported;  // the vanished reported id
   };
 
   // Who keeps a reported id that several present internal ids map to: the oldest (ids grow).
@@ -62,7 +62,7 @@ class IdContinuity {
   std::unordered_map<std::uint32_t, std::uint32_t> reported_of_;  // internal id -> reported id
   std::unordered_map<std::uint32_t, std::uint32_t> holder_of_;    // reported id -> internal id
   std::unordered_map<std::uint32_t, LastBox> last_box_;           // reported id -> its last box
-  std::unordered_map<std::uint32_t, double> last_seen_;  // internal id -> last time reported
+  std::unordered_map<std::uint32_t, double> last_seen_;        // internal id -> last time reported
   std::unordered_map<std::uint32_t, std::uint32_t> claimant_;  // scratch: reported id -> oldest
   std::vector<Handover> handovers_;                            // scratch of handOver()
   std::vector<std::size_t> fresh_;                             // scratch: new internal ids

@@ -1,9 +1,13 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "ogr3mot/detection.h"
+#include "ogr3mot/graph_builder.h"
+#include "ogr3mot/log_sink.h"
 
 namespace ogr3mot::test {
 
@@ -26,6 +30,19 @@ inline Frame makeFrame(double timestamp, std::vector<Detection> detections) {
   frame.timestamp = timestamp;
   frame.detections = std::move(detections);
   return frame;
+}
+
+class NullSink : public LogSink {
+ public:
+  void log(LogLevel /*level*/, const std::string& /*message*/) override {}
+};
+
+// Gates of cars and pedestrians for the tests of residual tracks and id continuity.
+inline std::array<ClassGate, kNumObjectClasses> carAndPedestrianGates() {
+  std::array<ClassGate, kNumObjectClasses> gates{};
+  gates[classIndex(ObjectClass::kCar)] = {20.0, 2.0, 4.0};        // reach at 0.1 s: 4 m
+  gates[classIndex(ObjectClass::kPedestrian)] = {3.0, 1.0, 1.5};  // reach at 0.1 s: 1.3 m
+  return gates;
 }
 
 }  // namespace ogr3mot::test

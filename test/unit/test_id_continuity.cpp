@@ -11,22 +11,12 @@
 #include "test_helpers.h"
 
 using namespace ogr3mot;
+using test::carAndPedestrianGates;
 using test::makeDetection;
 using test::makeFrame;
+using test::NullSink;
 
 namespace {
-
-class NullSink : public LogSink {
- public:
-  void log(LogLevel /*level*/, const std::string& /*message*/) override {}
-};
-
-std::array<ClassGate, kNumObjectClasses> gates() {
-  std::array<ClassGate, kNumObjectClasses> gates{};
-  gates[classIndex(ObjectClass::kCar)] = {20.0, 2.0, 4.0};        // reach after 0.2 s: 6 m
-  gates[classIndex(ObjectClass::kPedestrian)] = {3.0, 1.0, 1.5};  // reach after 0.2 s: 1.6 m
-  return gates;
-}
 
 Track at(std::uint32_t id, double x, ObjectClass object_class = ObjectClass::kCar) {
   Track track;
@@ -51,7 +41,7 @@ using Ids = std::vector<std::uint32_t>;
 }  // namespace
 
 TEST(IdContinuity, AVanishedIdPassesToANewOneOfItsClassWithinTheGapAndTheGate) {
-  IdContinuity ids({true, 0.35}, gates());
+  IdContinuity ids({true, 0.35}, carAndPedestrianGates());
   EXPECT_EQ(report(ids, 0.0, {at(5, 0.0), at(6, 50.0)}), (Ids{5, 6}));
   EXPECT_EQ(report(ids, 0.1, {at(6, 50.0)}), (Ids{6}));
   // 0.2 s after id 5's last box: a car 3 m away takes it; a pedestrian there does not.
@@ -66,7 +56,7 @@ TEST(IdContinuity, AVanishedIdPassesToANewOneOfItsClassWithinTheGapAndTheGate) {
 }
 
 TEST(IdContinuity, NearestPairsFirstAndEachVanishedIdOnce) {
-  IdContinuity ids({true, 0.35}, gates());
+  IdContinuity ids({true, 0.35}, carAndPedestrianGates());
   report(ids, 0.0, {at(1, 0.0), at(2, 10.0)});
   // Both new cars are within reach of both vanished ids; each takes the nearer one.
   EXPECT_EQ(report(ids, 0.2, {at(3, 9.0), at(4, 1.0)}), (Ids{2, 1}));
@@ -76,7 +66,7 @@ TEST(IdContinuity, NearestPairsFirstAndEachVanishedIdOnce) {
 }
 
 TEST(IdContinuity, AnEarlierHolderTakesItsIdBackAndTheLaterOneRevertsToItsOwn) {
-  IdContinuity ids({true, 0.35}, gates());
+  IdContinuity ids({true, 0.35}, carAndPedestrianGates());
   report(ids, 0.0, {at(5, 0.0)});
   EXPECT_EQ(report(ids, 0.1, {at(9, 2.0)}), (Ids{5}));  // 5 coasts unreported: 9 takes its id
   EXPECT_EQ(report(ids, 0.2, {at(9, 3.0), at(5, 0.5)}), (Ids{9, 5}));  // both: 5 is older
@@ -89,7 +79,7 @@ TEST(IdContinuity, AnEarlierHolderTakesItsIdBackAndTheLaterOneRevertsToItsOwn) {
 }
 
 TEST(IdContinuity, AForgottenIdThatComesBackTakesItsOwnIdBack) {
-  IdContinuity ids({true, 0.35}, gates());
+  IdContinuity ids({true, 0.35}, carAndPedestrianGates());
   report(ids, 0.0, {at(5, 0.0)});
   EXPECT_EQ(report(ids, 0.1, {at(9, 1.0)}), (Ids{5}));
   EXPECT_EQ(report(ids, 2.0, {at(9, 1.0)}), (Ids{5}));  // 5 is forgotten (1.5 s unreported)
@@ -99,7 +89,7 @@ TEST(IdContinuity, AForgottenIdThatComesBackTakesItsOwnIdBack) {
 TEST(IdContinuity, ReportedIdsStayUniqueInEveryFrame) {
   // Random objects that vanish and come back, new ids born next to them: whatever passes on,
   // one frame never reports an id twice.
-  IdContinuity ids({true, 0.35}, gates());
+  IdContinuity ids({true, 0.35}, carAndPedestrianGates());
   std::mt19937 random(7);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   std::vector<std::uint32_t> alive{1, 2, 3, 4, 5, 6};

@@ -53,6 +53,8 @@ TEST_F(PipelineConfigTest, ShippedConfigsLoad) {
   EXPECT_TRUE(nuscenes.tracker.output_coasting_tracks);
   EXPECT_FALSE(nuscenes.tracker.residual.report);  // off unless a config turns it on
   EXPECT_DOUBLE_EQ(nuscenes.tracker.residual.score_scale, 0.01);
+  EXPECT_FALSE(nuscenes.tracker.id_continuity.enabled);
+  EXPECT_DOUBLE_EQ(nuscenes.tracker.id_continuity.max_gap, 0.35);
   EXPECT_DOUBLE_EQ(kitti.tracker.graph.gates[classIndex(ObjectClass::kBus)].detection_margin, 3.0);
 }
 
@@ -61,6 +63,7 @@ TEST_F(PipelineConfigTest, ExtendsOverridesOnlyTheGivenKeysAndPathsAreRelative) 
   write("base.yaml",
         "window_frames: 4\nmodel_path: models/m.pt\nkalman_noise_file: noise.yaml\n"
         "cuda_precision: tf32\nresidual_tracks: {report: true, keep_id_at_birth: true}\n"
+        "id_continuity: {enabled: true, max_gap: 0.5}\n"
         "classes:\n  car: {max_speed: 11.0, track_edge_gate: 3.0}\n  pedestrian: {birth_threshold: "
         "0.4, node_threshold: 0.2}\n");
   fs::create_directories(dir_ / "derived");
@@ -71,6 +74,8 @@ TEST_F(PipelineConfigTest, ExtendsOverridesOnlyTheGivenKeysAndPathsAreRelative) 
   EXPECT_EQ(config.cuda_precision, CudaPrecision::kTf32);
   EXPECT_TRUE(config.tracker.residual.report);
   EXPECT_TRUE(config.tracker.residual.keep_id_at_birth);
+  EXPECT_TRUE(config.tracker.id_continuity.enabled);
+  EXPECT_DOUBLE_EQ(config.tracker.id_continuity.max_gap, 0.5);
   const ClassGate& car = config.tracker.graph.gates[classIndex(ObjectClass::kCar)];
   EXPECT_DOUBLE_EQ(car.max_speed, 12.0);
   EXPECT_DOUBLE_EQ(car.track_edge_gate, 3.0);
@@ -132,6 +137,7 @@ TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
            {"held_back_score_scale: 0\n", "'held_back_score_scale' must be within [1e-06, 1]"},
            {"residual_tracks: {score_scale: 2}\n", "'score_scale' must be within [1e-06, 1]"},
            {"residual_tracks: {reprot: true}\n", "unknown key 'reprot'"},
+           {"id_continuity: {max_gap: 0}\n", "'max_gap' must be within [0.01, 10]"},
            {"classes:\n  car: {track_edge_gate: -3}\n", "'track_edge_gate' must be within [0, 50]"},
            {"classes:\n  car: {max_speed: 1e308}\n", "'max_speed' must be within [0, 100]"},
            {"classes:\n  car: {birth_threshold: 1.5}\n", "'birth_threshold' must be within [0, 1]"},

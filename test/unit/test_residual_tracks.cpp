@@ -10,22 +10,12 @@
 #include "test_helpers.h"
 
 using namespace ogr3mot;
+using test::carAndPedestrianGates;
 using test::makeDetection;
 using test::makeFrame;
+using test::NullSink;
 
 namespace {
-
-class NullSink : public LogSink {
- public:
-  void log(LogLevel /*level*/, const std::string& /*message*/) override {}
-};
-
-std::array<ClassGate, kNumObjectClasses> gates() {
-  std::array<ClassGate, kNumObjectClasses> gates{};
-  gates[classIndex(ObjectClass::kCar)] = {20.0, 2.0, 4.0};        // reach at 0.1 s: 4 m
-  gates[classIndex(ObjectClass::kPedestrian)] = {3.0, 1.0, 1.5};  // reach at 0.1 s: 1.3 m
-  return gates;
-}
 
 struct Ids {
   std::uint32_t next = 100;
@@ -44,7 +34,7 @@ std::vector<Track> stepAll(ResidualTracks& residual, const std::vector<Detection
 }  // namespace
 
 TEST(ResidualTracks, LinksTheNearestDetectionOfTheSameClassWithinTheDetectionEdgeGate) {
-  ResidualTracks residual({true, 0.01}, gates());
+  ResidualTracks residual({true, 0.01}, carAndPedestrianGates());
   Ids ids;
   const auto first = stepAll(residual,
                              {makeDetection(0, 0, ObjectClass::kCar, 0.6),
@@ -73,7 +63,7 @@ TEST(ResidualTracks, LinksTheNearestDetectionOfTheSameClassWithinTheDetectionEdg
 }
 
 TEST(ResidualTracks, NearestPairsLinkFirstAndEachResidualOnce) {
-  ResidualTracks residual({true, 0.01}, gates());
+  ResidualTracks residual({true, 0.01}, carAndPedestrianGates());
   Ids ids;
   stepAll(residual, {makeDetection(0, 0), makeDetection(5, 0)}, 0.0, ids);  // ids 100, 101
   // Both new cars are within reach of both old ones; each takes the nearer free one.
