@@ -9,7 +9,8 @@ held_back_score_scale: 1.0    # ours: coasting and preliminary outputs' tracking
 min_score: 0.0                # detections below this score never reach the graph
 residual_tracks:              # ours: the detections no track took, as low-score tracks (docs/parameters.md)
   report: false
-  score_scale: 0.01           # their tracking_score: mean detector score times this
+  score_scale: 0.01           # their tracking_score: mean score times this
+  score: detection            # detection | classifier | geometric, as updater.track_score
   keep_id_at_birth: false     # a track born from a residual preliminary keeps the residual's id
 id_continuity:                # ours: a new id takes a vanished reported id nearby (docs/parameters.md)
   enabled: false

@@ -171,6 +171,12 @@ void loadKalmanNoise(const std::string& path, KalmanConfig& config) {
 
 namespace {
 
+std::map<std::string, TrackScore> trackScores() {
+  return {{"detection", TrackScore::kDetection},
+          {"classifier", TrackScore::kClassifier},
+          {"geometric", TrackScore::kGeometric}};
+}
+
 // Applies one file's keys over `config`; `extends: other.yaml` applies that file first.
 void applyPipelineFile(const std::string& path, PipelineConfig& config, int depth) {
   if (depth > 8) throw ConfigError(path + ": 'extends' nests too deep (a cycle?)");
@@ -203,6 +209,7 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   residual.read("report", tracker.residual.report);
   residual.readInRange("score_scale", tracker.residual.score_scale, 1e-6, 1.0);
   residual.read("keep_id_at_birth", tracker.residual.keep_id_at_birth);
+  residual.readChoice("score", trackScores(), tracker.residual.score);
   residual.finish();
   Section continuity = root.child("id_continuity");
   continuity.read("enabled", tracker.id_continuity.enabled);
@@ -248,11 +255,7 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
                                                      {"naive", Matching::kNaive},
                                                      {"mpn", Matching::kDetectionEdges}},
                      tracker.updater.matching);
-  updater.readChoice("track_score",
-                     std::map<std::string, TrackScore>{{"detection", TrackScore::kDetection},
-                                                       {"classifier", TrackScore::kClassifier},
-                                                       {"geometric", TrackScore::kGeometric}},
-                     tracker.updater.track_score);
+  updater.readChoice("track_score", trackScores(), tracker.updater.track_score);
   updater.finish();
 
   Section duplicates = root.child("cross_class_duplicates");

@@ -10,7 +10,8 @@ ResidualTracks::ResidualTracks(ResidualTracksConfig config,
     : config_(config), gates_(gates) {}
 
 void ResidualTracks::step(const std::vector<Detection>& detections,
-                          const std::vector<std::size_t>& unclaimed, double dt,
+                          const std::vector<std::size_t>& unclaimed,
+                          const std::vector<double>& scores, double dt,
                           const std::function<std::uint32_t()>& new_id, std::vector<Track>& out) {
   links_.clear();
   for (std::size_t c = 0; c < unclaimed.size(); ++c) {
@@ -43,7 +44,7 @@ void ResidualTracks::step(const std::vector<Detection>& detections,
     residual.object_class = detection.object_class;
     residual.detection = unclaimed[c];
     residual.position = detection.box.center.head<2>();
-    residual.score_sum += detection.score;
+    residual.score_sum += scores[c];
     ++residual.hits;
 
     Track track;

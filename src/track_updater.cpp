@@ -316,14 +316,12 @@ void TrackUpdater::initialiseTracks(const TrackingGraph& graph, const GraphScore
 }
 
 void TrackUpdater::unclaimedNewest(const TrackingGraph& graph,
-                                   std::vector<std::size_t>& out) const {
-  out.clear();
+                                   std::vector<std::size_t>& nodes) const {
+  nodes.clear();
   if (used_.size() != graph.numDetections()) return;  // no step on this graph
   const std::int64_t newest_slot = graph.num_frames - 1;
   for (std::size_t n = 0; n < graph.numDetections(); ++n) {
-    if (graph.detection_frame[n] == newest_slot && !used_[n]) {
-      out.push_back(static_cast<std::size_t>(graph.detection_refs[n].index));
-    }
+    if (graph.detection_frame[n] == newest_slot && !used_[n]) nodes.push_back(n);
   }
 }
 
@@ -352,14 +350,15 @@ void TrackUpdater::appendPreliminary(const FrameWindow& window, std::vector<Trac
     if (detection.has_velocity) track.velocity.head<2>() = detection.velocity;
     track.object_class = detection.object_class;
     track.hits = 1;
-    track.tracking_score = trackScore(detection.score, preliminary_probability_[p]);
+    track.tracking_score =
+        combineTrackScore(config_.track_score, detection.score, preliminary_probability_[p]);
     out.push_back(track);
   }
 }
 
-double TrackUpdater::trackScore(double detection_mean, double classifier_mean) const {
-  if (config_.track_score == TrackScore::kClassifier) return classifier_mean;
-  if (config_.track_score == TrackScore::kGeometric) {
+double combineTrackScore(TrackScore kind, double detection_mean, double classifier_mean) {
+  if (kind == TrackScore::kClassifier) return classifier_mean;
+  if (kind == TrackScore::kGeometric) {
     return std::sqrt(std::max(0.0, detection_mean) * classifier_mean);
   }
   return detection_mean;
@@ -446,7 +445,7 @@ Track TrackUpdater::snapshot(std::size_t index, double now) const {
   const double detection_mean = record.detection_score_sum / hits;
   const double classifier_mean = record.classifier_score_sum / hits;
   track.tracking_score =
-      trackScore(detection_mean, classifier_mean) *
+      combineTrackScore(config_.track_score, detection_mean, classifier_mean) *
       std::max(0.0, 1.0 - track.time_since_update / config_.max_time_since_update);
   track.position_covariance = state.covariance.block<3, 3>(kX, kX);
   track.velocity_covariance = state.covariance.block<3, 3>(kVx, kVx);

@@ -120,9 +120,18 @@ void Tracker::reportResiduals(double dt) {
     }
     residual_.retire(born);
   }
-  updater_.unclaimedNewest(graph_, unclaimed_);
+  updater_.unclaimedNewest(graph_, unclaimed_nodes_);
+  unclaimed_.clear();
+  residual_scores_.clear();
+  for (const std::size_t node : unclaimed_nodes_) {
+    const auto index = static_cast<std::size_t>(graph_.detection_refs[node].index);
+    unclaimed_.push_back(index);
+    residual_scores_.push_back(combineTrackScore(
+        config_.residual.score, validated_.detections[index].score, scores_.detection[node]));
+  }
   residual_.step(
-      validated_.detections, unclaimed_, dt, [this] { return updater_.newId(); }, output_);
+      validated_.detections, unclaimed_, residual_scores_, dt, [this] { return updater_.newId(); },
+      output_);
   reserved_ids_.clear();
   if (!keep_ids) return;
   const std::vector<DetectionRef>& preliminary = updater_.preliminary();

@@ -10,6 +10,7 @@
 #include "ogr3mot/graph_builder.h"
 #include "ogr3mot/object_class.h"
 #include "ogr3mot/track.h"
+#include "ogr3mot/track_updater.h"
 
 namespace ogr3mot {
 
@@ -21,10 +22,14 @@ namespace ogr3mot {
 // never enter the graph: the tracks themselves do not change.
 struct ResidualTracksConfig {
   bool report = false;
-  double score_scale = 0.01;  // tracking_score = mean detector score of the linked boxes x this
+  // tracking_score = the mean of `score` over the linked boxes x score_scale.
+  double score_scale = 0.01;
   // A track born from a preliminary detection that was reported as a residual takes that
   // residual's id (its earlier frames then count as its own), and the residual chain ends.
   bool keep_id_at_birth = false;
+  // As the updater's track_score: the detector's score, the classifier's node probability or
+  // their geometric mean.
+  TrackScore score = TrackScore::kDetection;
 };
 
 class ResidualTracks {
@@ -34,11 +39,13 @@ class ResidualTracks {
                  const std::array<ClassGate, kNumObjectClasses>& gates);
 
   // One frame, `dt` seconds after the last: `unclaimed` indexes the frame's detections that no
-  // track took. Each gets the id of the nearest residual of its class in the last frame within
-  // the gate (nearest pairs first, each once), else a new id from `new_id`; one Track per
-  // detection is appended to `out`.
+  // track took, `scores` gives each its score (config's `score`, before the scale). Each gets
+  // the id of the nearest residual of its class in the last frame within the gate (nearest
+  // pairs first, each once), else a new id from `new_id`; one Track per detection is appended
+  // to `out`.
   void step(const std::vector<Detection>& detections, const std::vector<std::size_t>& unclaimed,
-            double dt, const std::function<std::uint32_t()>& new_id, std::vector<Track>& out);
+            const std::vector<double>& scores, double dt,
+            const std::function<std::uint32_t()>& new_id, std::vector<Track>& out);
   void reset() { last_.clear(); }
   // The id the last step gave to detection `index` of its frame, if it was a residual.
   std::optional<std::uint32_t> idOf(std::size_t index) const;

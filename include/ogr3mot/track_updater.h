@@ -27,6 +27,7 @@ enum class Matching { kAlgorithm1, kNaive, kDetectionEdges };
 // the mean detector score (kDetection), the mean node probability of the classifier
 // (kClassifier), or the geometric mean of the two (kGeometric).
 enum class TrackScore { kDetection, kClassifier, kGeometric };
+double combineTrackScore(TrackScore kind, double detection_mean, double classifier_mean);
 
 struct TrackUpdaterConfig {
   Matching matching = Matching::kAlgorithm1;
@@ -98,10 +99,10 @@ class TrackUpdater {
   // Newest-frame detections waiting for confirmation in the next step.
   const std::vector<DetectionRef>& preliminary() const { return preliminary_; }
   const std::vector<TrackAssignment>& lastAssignments() const { return assignments_; }
-  // The newest frame's detections (indices into it) that no track took in the last step on
-  // `graph` and that are not reported as preliminaries (output_preliminary): what ResidualTracks
-  // reports. Computed on demand, so a tracker without residual tracks pays nothing.
-  void unclaimedNewest(const TrackingGraph& graph, std::vector<std::size_t>& out) const;
+  // The newest frame's detection nodes of `graph` that no track took in the last step on it and
+  // that are not reported as preliminaries (output_preliminary): what ResidualTracks reports.
+  // Computed on demand, so a tracker without residual tracks pays nothing.
+  void unclaimedNewest(const TrackingGraph& graph, std::vector<std::size_t>& nodes) const;
   // An id from the tracks' id space that no track will get (for what is reported beside them).
   std::uint32_t newId() { return next_id_++; }
   // Preliminary `p` (of preliminary()) was reported under `id` (a residual track): if the next
@@ -142,7 +143,6 @@ class TrackUpdater {
   // `id` 0 takes the next free id.
   void addTrack(const FrameWindow& window, const DetectionRef& newest, const DetectionRef* earlier,
                 float classifier_score_sum, double earlier_time, double now, std::uint32_t id = 0);
-  double trackScore(double detection_mean, double classifier_mean) const;
   // Whether detection node n is active: its probability reaches its class's node threshold.
   bool activeDetection(const TrackingGraph& graph, const GraphScores& scores,
                        const FrameWindow& window, std::size_t n) const;

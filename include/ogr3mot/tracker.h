@@ -136,8 +136,10 @@ class Tracker {
   TrackUpdater updater_;
   ResidualTracks residual_;
   IdContinuity ids_;
-  std::vector<std::uint32_t> reserved_ids_;  // residual ids handed to the last preliminaries
-  std::vector<std::size_t> unclaimed_;       // scratch: the newest detections no track took
+  std::vector<std::uint32_t> reserved_ids_;   // residual ids handed to the last preliminaries
+  std::vector<std::size_t> unclaimed_nodes_;  // scratch: the newest detection nodes no track took
+  std::vector<std::size_t> unclaimed_;        // scratch: their indices in the newest frame
+  std::vector<double> residual_scores_;       // scratch: their residual scores
   TrackingGraph graph_;
   GraphScores scores_;
   Frame validated_;

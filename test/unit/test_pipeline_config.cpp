@@ -62,7 +62,8 @@ TEST_F(PipelineConfigTest, ExtendsOverridesOnlyTheGivenKeysAndPathsAreRelative) 
   write("noise.yaml", "classes:\n  car:\n    velocity_measurement: [0.7, 0.8]\n");
   write("base.yaml",
         "window_frames: 4\nmodel_path: models/m.pt\nkalman_noise_file: noise.yaml\n"
-        "cuda_precision: tf32\nresidual_tracks: {report: true, keep_id_at_birth: true}\n"
+        "cuda_precision: tf32\nresidual_tracks: {report: true, keep_id_at_birth: true, score: "
+        "geometric}\n"
         "id_continuity: {enabled: true, max_gap: 0.5}\n"
         "classes:\n  car: {max_speed: 11.0, track_edge_gate: 3.0}\n  pedestrian: {birth_threshold: "
         "0.4, node_threshold: 0.2}\n");
@@ -74,6 +75,7 @@ TEST_F(PipelineConfigTest, ExtendsOverridesOnlyTheGivenKeysAndPathsAreRelative) 
   EXPECT_EQ(config.cuda_precision, CudaPrecision::kTf32);
   EXPECT_TRUE(config.tracker.residual.report);
   EXPECT_TRUE(config.tracker.residual.keep_id_at_birth);
+  EXPECT_EQ(config.tracker.residual.score, TrackScore::kGeometric);
   EXPECT_TRUE(config.tracker.id_continuity.enabled);
   EXPECT_DOUBLE_EQ(config.tracker.id_continuity.max_gap, 0.5);
   const ClassGate& car = config.tracker.graph.gates[classIndex(ObjectClass::kCar)];
@@ -138,6 +140,7 @@ TEST_F(PipelineConfigTest, MistakesAreErrorsNamingFileAndKey) {
            {"residual_tracks: {score_scale: 2}\n", "'score_scale' must be within [1e-06, 1]"},
            {"residual_tracks: {reprot: true}\n", "unknown key 'reprot'"},
            {"id_continuity: {max_gap: 0}\n", "'max_gap' must be within [0.01, 10]"},
+           {"residual_tracks: {score: node}\n", "'score' must be one of"},
            {"classes:\n  car: {track_edge_gate: -3}\n", "'track_edge_gate' must be within [0, 50]"},
            {"classes:\n  car: {max_speed: 1e308}\n", "'max_speed' must be within [0, 100]"},
            {"classes:\n  car: {birth_threshold: 1.5}\n", "'birth_threshold' must be within [0, 1]"},

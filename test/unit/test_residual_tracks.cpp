@@ -2,6 +2,7 @@
 // real track (docs/benchmarks.md, thirteenth round).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "ogr3mot/oracle_classifier.h"
@@ -26,8 +27,10 @@ std::vector<Track> stepAll(ResidualTracks& residual, const std::vector<Detection
                            double dt, Ids& ids) {
   std::vector<std::size_t> all(detections.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  std::vector<double> scores;
+  for (const Detection& detection : detections) scores.push_back(detection.score);
   std::vector<Track> out;
-  residual.step(detections, all, dt, std::ref(ids), out);
+  residual.step(detections, all, scores, dt, std::ref(ids), out);
   return out;
 }
 
@@ -157,4 +160,30 @@ TEST(Tracker, WithKeepIdAtBirthATrackTakesTheIdOfTheResidualItsPreliminaryWas) {
   const auto fresh = ids_over_time(false);
   ASSERT_EQ(fresh[1].size(), 1u);
   EXPECT_NE(fresh[1][0].id, fresh[0][0].id);  // without it: a new id at birth
+}
+
+TEST(Tracker, AResidualScoreFollowsTheChosenScore) {
+  NullSink sink;
+  TrackerConfig config;
+  config.graph.use_velocity = false;
+  const auto first_frame = [&](TrackScore score) {
+    config.residual = {true, 0.01, false, score};
+    Tracker tracker(config, std::make_unique<OracleClassifier>(), sink);
+    // A true detection (the oracle's probability 1) and a false one (0), both residuals.
+    tracker.step(makeFrame(0.0, {makeDetection(0, 0, ObjectClass::kCar, 0.9, 1),
+                                 makeDetection(30, 0, ObjectClass::kCar, 0.4)}));
+    return tracker.tracks();
+  };
+  const auto detection = first_frame(TrackScore::kDetection);
+  const auto classifier = first_frame(TrackScore::kClassifier);
+  const auto geometric = first_frame(TrackScore::kGeometric);
+  ASSERT_EQ(detection.size(), 2u);
+  ASSERT_EQ(classifier.size(), 2u);
+  ASSERT_EQ(geometric.size(), 2u);
+  EXPECT_NEAR(detection[0].tracking_score, 0.009, 1e-12);
+  EXPECT_NEAR(detection[1].tracking_score, 0.004, 1e-12);
+  EXPECT_NEAR(classifier[0].tracking_score, 0.01, 1e-12);
+  EXPECT_NEAR(classifier[1].tracking_score, 0.0, 1e-12);
+  EXPECT_NEAR(geometric[0].tracking_score, 0.01 * std::sqrt(0.9), 1e-12);
+  EXPECT_NEAR(geometric[1].tracking_score, 0.0, 1e-12);
 }
