@@ -15,6 +15,7 @@ residual_tracks:              # ours: the detections no track took, as low-score
 id_continuity:                # ours: a new id takes a vanished reported id nearby (docs/parameters.md)
   enabled: false
   max_gap: 0.35               # s an id may be unreported and still pass on
+  predict_motion: false       # gate centred on the vanished box moved at its last velocity
 validator:                    # implausible detections are rejected (counted: out_of_bounds)
   max_range: 500.0            # m from the ego
   max_box_size: 50.0          # m, any box dimension

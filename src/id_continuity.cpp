@@ -13,6 +13,7 @@ void IdContinuity::reset() {
   holder_of_.clear();
   last_box_.clear();
   last_seen_.clear();
+  last_frame_time_.reset();
 }
 
 void IdContinuity::apply(double timestamp, double forget_after, std::vector<Track>& tracks) {
@@ -21,10 +22,24 @@ void IdContinuity::apply(double timestamp, double forget_after, std::vector<Trac
   for (Track& track : tracks) {
     const std::uint32_t internal = track.id;
     track.id = reported_of_.at(internal);
-    last_box_[track.id] = {track.object_class, track.box.center.head<2>(), timestamp};
+    remember(timestamp, track);
     last_seen_[internal] = timestamp;
   }
   forget(timestamp, forget_after);
+  last_frame_time_ = timestamp;
+}
+
+void IdContinuity::remember(double timestamp, const Track& track) {
+  const Eigen::Vector2d position = track.box.center.head<2>();
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+  const auto last = last_box_.find(track.id);
+  // A velocity only from boxes of consecutive frames: across a gap the box may be another
+  // object's.
+  if (last != last_box_.end() && last_frame_time_ && last->second.time == *last_frame_time_ &&
+      timestamp > last->second.time) {
+    velocity = (position - last->second.position) / (timestamp - last->second.time);
+  }
+  last_box_[track.id] = {track.object_class, position, velocity, timestamp};
 }
 
 void IdContinuity::revert(std::uint32_t internal) {
@@ -76,7 +91,10 @@ void IdContinuity::handOver(double timestamp, const std::vector<Track>& tracks) 
           claimant_.count(reported) > 0) {
         continue;
       }
-      const double distance = (track.box.center.head<2>() - last.position).norm();
+      const Eigen::Vector2d expected = config_.predict_motion
+                                           ? Eigen::Vector2d(last.position + last.velocity * gap)
+                                           : last.position;
+      const double distance = (track.box.center.head<2>() - expected).norm();
       if (distance <= gate.max_speed * gap + gate.detection_margin) {
         handovers_.push_back({distance, t, reported});
       }

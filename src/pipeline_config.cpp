@@ -214,6 +214,7 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   Section continuity = root.child("id_continuity");
   continuity.read("enabled", tracker.id_continuity.enabled);
   continuity.readInRange("max_gap", tracker.id_continuity.max_gap, 0.01, 10.0);
+  continuity.read("predict_motion", tracker.id_continuity.predict_motion);
   continuity.finish();
 
   Section validator = root.child("validator");

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct IdContinuityConfig {
   bool enabled = false;
   // s; an id not reported for at most this long can pass to a new one nearby.
   double max_gap = 0.35;
+  // The gate is centred on where the vanished id's box would be at its last velocity (from its
+  // last two boxes, when they were reported in consecutive frames), not on its last box.
+  bool predict_motion = false;
 };
 
 // Owns the map from the tracker's internal ids (tracks, preliminaries, residual chains: one id
@@ -43,6 +47,7 @@ class IdContinuity {
   struct LastBox {
     ObjectClass object_class = ObjectClass::kCar;
     Eigen::Vector2d position = Eigen::Vector2d::Zero();
+    Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // zero unless known
     double time = 0.0;
   };
   struct Handover {
@@ -56,6 +61,7 @@ class IdContinuity {
   void handOver(double timestamp, const std::vector<Track>& tracks);
   void revert(std::uint32_t internal);
   void forget(double timestamp, double forget_after);
+  void remember(double timestamp, const Track& track);
 
   IdContinuityConfig config_;
   std::array<ClassGate, kNumObjectClasses> gates_;
@@ -66,6 +72,7 @@ class IdContinuity {
   std::unordered_map<std::uint32_t, std::uint32_t> claimant_;  // scratch: reported id -> oldest
   std::vector<Handover> handovers_;                            // scratch of handOver()
   std::vector<std::size_t> fresh_;                             // scratch: new internal ids
+  std::optional<double> last_frame_time_;                      // the frame before this one
 };
 
 }  // namespace ogr3mot

@@ -65,6 +65,20 @@ TEST(IdContinuity, NearestPairsFirstAndEachVanishedIdOnce) {
   EXPECT_EQ(report(ids, 0.4, {at(7, 22.0), at(8, 21.0)}), (Ids{7, 30}));
 }
 
+TEST(IdContinuity, WithPredictMotionTheGateFollowsTheVanishedBoxsLastVelocity) {
+  const auto heir = [](bool predict_motion) {
+    IdContinuity ids({true, 0.35, predict_motion}, carAndPedestrianGates());
+    // Id 1 drives at 10 m/s (x = -1, then 0); id 2 stands at x = 4.5. Both vanish.
+    report(ids, 0.0, {at(1, -1.0), at(2, 4.5)});
+    report(ids, 0.1, {at(1, 0.0), at(2, 4.5)});
+    // 0.2 s later a new car at x = 2.4: 2.4 m from id 1's last box, 2.1 m from id 2's, 0.4 m
+    // from where id 1 would be now.
+    return report(ids, 0.3, {at(7, 2.4)});
+  };
+  EXPECT_EQ(heir(false), (Ids{2}));
+  EXPECT_EQ(heir(true), (Ids{1}));
+}
+
 TEST(IdContinuity, AnEarlierHolderTakesItsIdBackAndTheLaterOneRevertsToItsOwn) {
   IdContinuity ids({true, 0.35}, carAndPedestrianGates());
   report(ids, 0.0, {at(5, 0.0)});
@@ -115,7 +129,7 @@ TEST(Tracker, IdContinuityKeepsAResidualChainsIdOverAMissedFrameWithoutChangingT
   config.graph.use_velocity = false;
   config.residual = {true, 0.01};
   const auto run = [&](bool continuity) {
-    config.id_continuity = {continuity, 0.35};
+    config.id_continuity = {continuity, 0.35, false};
     Tracker tracker(config, std::make_unique<OracleClassifier>(), sink);
     std::vector<std::vector<Track>> outputs;
     for (int k = 0; k < 5; ++k) {

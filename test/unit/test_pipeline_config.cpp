@@ -64,7 +64,7 @@ TEST_F(PipelineConfigTest, ExtendsOverridesOnlyTheGivenKeysAndPathsAreRelative) 
         "window_frames: 4\nmodel_path: models/m.pt\nkalman_noise_file: noise.yaml\n"
         "cuda_precision: tf32\nresidual_tracks: {report: true, keep_id_at_birth: true, score: "
         "geometric}\n"
-        "id_continuity: {enabled: true, max_gap: 0.5}\n"
+        "id_continuity: {enabled: true, max_gap: 0.5, predict_motion: true}\n"
         "classes:\n  car: {max_speed: 11.0, track_edge_gate: 3.0}\n  pedestrian: {birth_threshold: "
         "0.4, node_threshold: 0.2}\n");
   fs::create_directories(dir_ / "derived");
@@ -78,6 +78,7 @@ TEST_F(PipelineConfigTest, ExtendsOverridesOnlyTheGivenKeysAndPathsAreRelative) 
   EXPECT_EQ(config.tracker.residual.score, TrackScore::kGeometric);
   EXPECT_TRUE(config.tracker.id_continuity.enabled);
   EXPECT_DOUBLE_EQ(config.tracker.id_continuity.max_gap, 0.5);
+  EXPECT_TRUE(config.tracker.id_continuity.predict_motion);
   const ClassGate& car = config.tracker.graph.gates[classIndex(ObjectClass::kCar)];
   EXPECT_DOUBLE_EQ(car.max_speed, 12.0);
   EXPECT_DOUBLE_EQ(car.track_edge_gate, 3.0);
