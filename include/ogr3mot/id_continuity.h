@@ -41,7 +41,6 @@ class IdContinuity {
   // forgotten.
   void apply(double timestamp, double forget_after, std::vector<Track>& tracks);
   void reset();
-  const IdContinuityConfig& config() const { return config_; }
 
  private:
   struct LastBox {
