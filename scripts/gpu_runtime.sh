@@ -17,13 +17,26 @@ kitti="$(realpath "${2:?usage: gpu_runtime.sh PREFIX.tar.xz KITTI_VAL_SEQUENCE_D
 out="$(realpath -m "${3:?usage: gpu_runtime.sh PREFIX.tar.xz KITTI_VAL_SEQUENCE_DIR OUT_DIR [REPEAT]}")"
 repeat="${4:-3}"
 export PYTHONPATH="${repo_root}/scripts${PYTHONPATH:+:${PYTHONPATH}}"
+prefix=/tmp/ogr3mot_prefix
 build=/tmp/ogr3mot_gpu_track
-mkdir -p "${out}"
-# shellcheck source=scripts/gpu_build.sh
-source "${repo_root}/scripts/gpu_build.sh"
+arch=x86_64-linux-gnu
+mkdir -p "${out}" "${prefix}"
+
+tar -C "${prefix}" -xJf "${archive}"
+# Debian keeps OpenSSL's configuration headers in the multiarch folder, a default include path
+# there but not here.
+cp "${prefix}/usr/include/${arch}/openssl/"* "${prefix}/usr/include/openssl/"
+export LD_LIBRARY_PATH="${prefix}/usr/lib/${arch}${LD_LIBRARY_PATH:+:${LD_LIBRARY_PATH}}"
+torch_prefix="$(python3 -c 'import torch; print(torch.utils.cmake_prefix_path)')"
 python3 -c "import torch; print('torch', torch.__version__, 'cuda', torch.version.cuda, torch.cuda.get_device_name())" |
   tee "${out}/device.txt"
-gpu_build "${archive}" "${build}" "${out}/cmake.log" ogr3mot_track
+cmake -S "${repo_root}" -B "${build}" -DCMAKE_BUILD_TYPE=Release -DOGR3MOT_WITH_ROS=OFF -DBUILD_TESTING=OFF \
+  "-DCMAKE_PREFIX_PATH=${prefix}/usr;${torch_prefix}" "-DOPENSSL_ROOT_DIR=${prefix}/usr" \
+  "-DFLANN_ROOT=${prefix}/usr/lib/${arch}" "-DOGR3MOT_LZ4_LIBRARY=${prefix}/usr/lib/${arch}/liblz4.so" >"${out}/cmake.log" 2>&1 ||
+  { tail -n 40 "${out}/cmake.log"; exit 1; }
+grep "ogr3mot components" "${out}/cmake.log"
+cmake --build "${build}" -j"$(nproc)" --target ogr3mot_track >>"${out}/cmake.log" 2>&1 ||
+  { tail -n 40 "${out}/cmake.log"; exit 1; }
 binary="$(find "${build}" -name ogr3mot_track -type f -perm -u+x | head -n 1)"
 
 # set:config:model; each runs in every mode below.
