@@ -21,6 +21,9 @@ Example (KITTI, CPU):
       --val-split kitti_val --dataroot /tmp/kitti/nuscenes --version v1.0-kitti \\
       --config config/tracker_kitti.yaml --out /tmp/ablation
   scripts/run_ablation.py --table --out /tmp/ablation
+Everything after -- goes to every row's train.py (a recipe other than the paper's, e.g.
+-- --drop-track 0.5 --average-from 0.5); --track-config tracks with other rules than --config
+(the rows' matching changes extend it).
 Needs the bindings of a built workspace (source its devel/setup.bash) and OGR3MOT_WS for the CLI."""
 import argparse
 import json
@@ -44,10 +47,9 @@ PAPER_ORDER = ["no_nmp", "no_edge_features", "no_node_features", "no_track_nodes
                "no_focal_loss", "no_augmentation", "full"]
 
 
-def matching_config(base: Path, matching: str, folder: Path) -> Path:
-    """A pipeline YAML that extends the base config with another matching."""
-    folder.mkdir(parents=True, exist_ok=True)
-    path = folder / f"tracker_{matching}.yaml"
+def matching_config(base: Path, matching: str, path: Path) -> Path:
+    """A pipeline YAML at path that extends the base config with another matching."""
+    path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(f"extends: {base.resolve()}\nupdater:\n  matching: {matching}\n")
     return path
 
@@ -64,7 +66,8 @@ def train(args: argparse.Namespace, row: dict, config: Path, out: Path, driver: 
     command = [sys.executable, str(SCRIPTS / "train.py"), "--sequences", str(args.sequences), "--split",
                args.train_split, "--splits-file", str(args.splits_file), "--config", str(config), "--out", str(out),
                "--iterations", str(row.get("iterations", args.iterations)), "--epochs", str(args.epochs),
-               "--device", args.device, "--seed", str(args.seed), *row.get("train", []), *row.get("graphs", [])]
+               "--device", args.device, "--seed", str(args.seed), *args.train_arguments, *row.get("train", []),
+               *row.get("graphs", [])]
     if driver is not None:
         command += ["--driver-model", str(driver)]
     run(command)
@@ -83,11 +86,13 @@ def score(args: argparse.Namespace, config: Path, model: Path, out: Path) -> dic
 def run_row(args: argparse.Namespace) -> None:
     row = ROWS[args.row]
     folder = args.out / args.row
-    config = args.config
+    config = args.track_config or args.config
+    training_config = args.config
     if "matching" in row:
-        config = matching_config(args.config, row["matching"], folder)
+        config = matching_config(config, row["matching"], folder / f"track_{row['matching']}.yaml")
+        if "models_of" not in row:  # its training graphs are built with the same matching
+            training_config = matching_config(args.config, row["matching"], folder / f"train_{row['matching']}.yaml")
     models = args.out / row.get("models_of", args.row)
-    training_config = args.config if "models_of" in row else config
     stages = [s for s in ("one", "two")
               if s in row.get("stages", ("one", "two")) and (s == "one" or args.stage == "two")]
     for stage in stages:
@@ -114,6 +119,9 @@ def table(out: Path) -> str:
 
 
 def main() -> int:
+    argv = sys.argv[1:]
+    train_arguments = argv[argv.index("--") + 1:] if "--" in argv else []
+    argv = argv[:argv.index("--")] if "--" in argv else argv
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--row", choices=sorted(ROWS), help="the row to run")
     parser.add_argument("--stage", choices=["one", "two"], default="two", help="two: offline and two-stage")
@@ -126,11 +134,14 @@ def main() -> int:
     parser.add_argument("--dataroot", type=Path, help="nuScenes-schema ground truth of the val split")
     parser.add_argument("--version", help="its table folder, e.g. v1.0-kitti")
     parser.add_argument("--config", type=Path, help="pipeline YAML of the full configuration")
+    parser.add_argument("--track-config", type=Path, default=None,
+                        help="pipeline YAML for tracking only (default: --config)")
     parser.add_argument("--iterations", type=int, default=2, help="L of every row but no_nmp")
     parser.add_argument("--epochs", type=int, default=4, help="epochs per stage")
     parser.add_argument("--device", default="cpu", help="training device")
     parser.add_argument("--seed", type=int, default=0, help="seed of augmentation, shuffling and weights")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
+    args.train_arguments = train_arguments
     if args.row:
         missing = [n for n in ("sequences", "splits_file", "train_split", "val_split", "dataroot", "version", "config")
                    if getattr(args, n) is None]
