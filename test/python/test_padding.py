@@ -7,7 +7,7 @@ from __future__ import annotations
 import pytest
 import torch
 from conftest import REPO_ROOT
-from ogr3mot_tools.nmp import MODEL_INPUTS, graph_tensors
+from ogr3mot_tools.nmp import DETECTION_DIM, DETECTION_EDGE_DIM, MODEL_INPUTS, TRACK_DIM, TRACK_EDGE_DIM, graph_tensors
 from ogr3mot_tools.padding import bucket_of, buckets_for, padded, real_rows
 from ogr3mot_tools.sequence import write_sequence
 from ogr3mot_tools.synthetic import SceneConfig, generate_scene
@@ -104,7 +104,8 @@ def test_tf32_is_fp32_on_the_cpu_and_close_to_it_on_a_gpu(tmp_path) -> None:
 
 
 def test_a_graph_larger_than_its_buckets_is_refused() -> None:
-    inputs = [torch.zeros(16, 19), torch.zeros(0, 15), torch.zeros(0, 11), torch.zeros(0, 3)] + \
+    inputs = [torch.zeros(16, DETECTION_DIM), torch.zeros(0, TRACK_DIM), torch.zeros(0, DETECTION_EDGE_DIM),
+              torch.zeros(0, TRACK_EDGE_DIM)] + \
         [torch.zeros(0, dtype=torch.int64)] * 4
     with pytest.raises(ValueError, match="does not fit"):
         padded(inputs, (16, 16, 16, 16))

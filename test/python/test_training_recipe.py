@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 import torch
 from conftest import REPO_ROOT
-from ogr3mot_tools.nmp import NmpNetwork
+from ogr3mot_tools.nmp import DETECTION_EDGE_DIM, TRACK_DIM, TRACK_EDGE_DIM, NmpNetwork
 from ogr3mot_tools.sequence import write_sequence
 from ogr3mot_tools.shortcut import shortcut_statistics
 from ogr3mot_tools.synthetic import DetectorModel, SceneConfig, generate_scene
@@ -56,7 +56,7 @@ def one_hot_graph(classes: list[int]) -> dict:
     for row, c in enumerate(classes):
         features[row, 10 + c] = 1.0
     n = len(classes)
-    return {"detection_features": features.numpy(), "track_features": torch.zeros(0, 15).numpy(),
+    return {"detection_features": features.numpy(), "track_features": torch.zeros(0, TRACK_DIM).numpy(),
             "detection_edge_features": torch.rand(n - 1, 11).numpy(), "track_edge_features": torch.zeros(0, 3).numpy(),
             "detection_edge_source": torch.arange(1, n).numpy(), "detection_edge_target": torch.zeros(n - 1).numpy(),
             "track_edge_track_node": torch.zeros(0).numpy(), "track_edge_detection": torch.zeros(0).numpy(),
@@ -151,7 +151,7 @@ def test_node_self_input_gives_isolated_detections_their_own_score() -> None:
     # Two detections, no edges: without self input both get one constant score (Eq. 5).
     torch.manual_seed(3)
     features = torch.randn(2, 19)
-    empty_f = [torch.zeros(0, 15), torch.zeros(0, 11), torch.zeros(0, 3)]
+    empty_f = [torch.zeros(0, TRACK_DIM), torch.zeros(0, DETECTION_EDGE_DIM), torch.zeros(0, TRACK_EDGE_DIM)]
     empty_i = [torch.zeros(0, dtype=torch.int64)] * 4
     for self_input, differ in ((False, False), (True, True)):
         model = NmpNetwork(iterations=2, node_self_input=self_input).eval()
