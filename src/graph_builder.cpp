@@ -1,7 +1,6 @@
 #include "ogr3mot/graph_builder.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -36,19 +35,6 @@ void appendDetectionEdgeFeatures(const Detection& a, const Detection& b, double 
        static_cast<float>(ds.z()), static_cast<float>(forward.x()), static_cast<float>(forward.y()),
        static_cast<float>(backward.x()), static_cast<float>(backward.y())});
 }
-
-// The version-2 track columns (15-19 in tracking_graph.h): what the track has been so far.
-constexpr std::size_t kTrackStateDim = 5;
-std::array<float, kTrackStateDim> trackState(const TrackRecord& track, double now) {
-  const double hits = std::max<double>(1.0, track.hits);
-  return {static_cast<float>(std::log1p(static_cast<double>(track.hits))),
-          static_cast<float>(now - track.last_update_time),
-          static_cast<float>(track.detection_score_sum / hits),
-          static_cast<float>(track.predicted_velocity.x()),
-          static_cast<float>(track.predicted_velocity.y())};
-}
-static_assert(kTrackClassColumn + kNumObjectClasses + kTrackStateDim == kTrackFeatureDim,
-              "the track state follows the one-hot class");
 
 // No index subset: every point of a query cloud is searched.
 const pcl::Indices kAllPoints;
@@ -213,13 +199,11 @@ void GraphBuilder::Impl::addTrackNodes(const FrameWindow& window,
   for (TrackNodeGroup& group : track_groups_) group.points.clear();
   if (window.empty()) return;
   const std::size_t newest = window.size() - 1;
-  const double now = window.at(newest).timestamp;
   for (std::size_t t = 0; t < tracks.size(); ++t) {
     const TrackRecord& track = tracks[t];
     graph.track_ids.push_back(track.id);
     graph.track_gt.push_back(track.gtIdentity());
     if (!config_.use_track_nodes) continue;
-    const std::array<float, kTrackStateDim> state = trackState(track, now);
     for (std::size_t slot = 0; slot <= newest; ++slot) {
       const Box3D* box = nullptr;
       if (slot == newest) {
@@ -246,7 +230,6 @@ void GraphBuilder::Impl::addTrackNodes(const FrameWindow& window,
                          static_cast<float>(std::cos(box->yaw))});
       f.resize(f.size() + kNumObjectClasses);
       writeOneHot(track.object_class, f.data() + f.size() - kNumObjectClasses);
-      f.insert(f.end(), state.begin(), state.end());
     }
   }
 }

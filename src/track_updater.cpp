@@ -46,7 +46,6 @@ void TrackUpdater::predict(double dt) {
   bank_.predictAll(dt);
   for (std::size_t i = 0; i < records_.size(); ++i) {
     records_[i].predicted = boxOf(bank_.state(i).mean);
-    records_[i].predicted_velocity = bank_.state(i).mean.segment<2>(kVx);
   }
 }
 
@@ -398,7 +397,6 @@ void TrackUpdater::addTrack(const FrameWindow& window, const DetectionRef& newes
     record.addGtVote(earlier->gt_instance_id.value_or(-1));
   }
   record.predicted = newest.box;
-  record.predicted_velocity = velocity.head<2>();
   record.addGtVote(newest.gt_instance_id.value_or(-1));
   records_.push_back(std::move(record));
   ++last_initialised_;

@@ -4,8 +4,6 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "ogr3mot/box.h"
 #include "ogr3mot/object_class.h"
 #include "ogr3mot/tracking_graph.h"
@@ -32,9 +30,8 @@ struct TrackRecord {
   double classifier_score_sum = 0.0;  // sum of the classifier's node probabilities of them
   // Posterior boxes at earlier frames still in the window, oldest first (at most T-1).
   std::vector<BoxAtFrame> history;
-  // The Kalman prediction at the newest frame: the newest track node, and its xy velocity.
+  // The Kalman prediction at the newest frame: the newest track node.
   Box3D predicted;
-  Eigen::Vector2d predicted_velocity = Eigen::Vector2d::Zero();
   // Its matched detections in frames still in the window (the MPN baseline's track).
   std::vector<DetectionRef> matched;
   // (ground-truth id, matched detections with that id).

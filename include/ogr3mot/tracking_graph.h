@@ -9,7 +9,7 @@ namespace ogr3mot {
 
 // Version of the feature layout below. An exported model records the version it was trained on
 // and the C++ loader refuses a model of another version.
-inline constexpr int kFeatureSchemaVersion = 2;
+inline constexpr int kFeatureSchemaVersion = 1;
 
 // Detection node features (paper Sec. 3.1 "Detection nodes"), in this order:
 //   0-2  position relative to the mean of all detections in the graph (x, y, z)
@@ -20,18 +20,9 @@ inline constexpr int kFeatureSchemaVersion = 2;
 //   17   detection score
 //   18   distance to the ego vehicle (xy)
 inline constexpr int kDetectionFeatureDim = 19;
-// Track node features (Sec. 3.1 "Track nodes"), in this order:
-//   0-2  position (same centring as the detections)
-//   3-5  size (width, length, height)
-//   6-7  sin(yaw), cos(yaw)
-//   8-14 one-hot class
-// and, since version 2 (not in the paper: the state of the track, the same on all its nodes,
-// as of the graph's newest frame):
-//   15   log(1 + hits)
-//   16   time since the track's last update (s)
-//   17   mean detector score of its matched detections
-//   18-19 Kalman velocity (vx, vy)
-inline constexpr int kTrackFeatureDim = 20;
+// Track node features (Sec. 3.1 "Track nodes"): position (3, same centring), size (3),
+// sin/cos yaw (2), one-hot class (7).
+inline constexpr int kTrackFeatureDim = 15;
 // Detection edge features, edge from the earlier node i to the later node j (Sec. 3.1
 // "Detection edges"):
 //   0    time difference t_j - t_i (s)

@@ -16,8 +16,8 @@ from .sequence import TRACKING_CLASSES
 
 # The C++ side of these (include/ogr3mot/tracking_graph.h) is exported by the bindings;
 # test/python/test_contract.py checks that both agree.
-FEATURE_SCHEMA_VERSION = 2
-DETECTION_DIM, TRACK_DIM, DETECTION_EDGE_DIM, TRACK_EDGE_DIM = 19, 20, 11, 3
+FEATURE_SCHEMA_VERSION = 1
+DETECTION_DIM, TRACK_DIM, DETECTION_EDGE_DIM, TRACK_EDGE_DIM = 19, 15, 11, 3
 CLASSES = list(TRACKING_CLASSES)
 DETECTION_CLASS_COLUMN = 10  # first column of the one-hot class in detection features
 DETECTION_CLASS_COLUMNS = slice(DETECTION_CLASS_COLUMN, DETECTION_CLASS_COLUMN + len(CLASSES))
