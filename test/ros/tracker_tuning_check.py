@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """rostest node: the tracker's dynamic_reconfigure server starts from the loaded YAML's
-thresholds (the test launch loads kitti_nmp.yaml: node 0.3, edge 0.4, min score 0, max time
+thresholds (the test launch loads kitti_nmp.yaml: node 0.4, edge 0.4, min score 0, max time
 since update of tracker_kitti.yaml), not from the .cfg defaults (0.5 / 0.5), and a new value
 is in force once the next frame is tracked (the tracker's diagnostics say which values run)."""
 import time
@@ -48,11 +48,11 @@ class TrackerTuning(unittest.TestCase):
 
     def test_starts_from_the_yaml_and_applies_a_new_value_from_the_next_frame(self) -> None:
         configuration = self.client.get_configuration(timeout=10.0)
-        self.assertAlmostEqual(configuration["node_threshold"], 0.3, places=6)
+        self.assertAlmostEqual(configuration["node_threshold"], 0.4, places=6)
         self.assertAlmostEqual(configuration["edge_threshold"], 0.4, places=6)
-        self.assertAlmostEqual(rospy.get_param(SERVER + "/node_threshold"), 0.3, places=6)
+        self.assertAlmostEqual(rospy.get_param(SERVER + "/node_threshold"), 0.4, places=6)
         self.assertTrue(self.wait_for(lambda: "node threshold" in self.diagnostics), "no tracker diagnostics")
-        self.assertAlmostEqual(float(self.diagnostics["node threshold"]), 0.3, places=5)
+        self.assertAlmostEqual(float(self.diagnostics["node threshold"]), 0.4, places=5)
         self.assertAlmostEqual(float(self.diagnostics["edge threshold"]), 0.4, places=5)
         # The diagnostics name the model by its weights: the digest Python computes of the file.
         self.assertEqual(self.diagnostics["model weights (sha256)"], weights_digest(torch.jit.load(str(MODEL))))
