@@ -332,6 +332,7 @@ void TrackerRos::onTrackerError(const std::string& what) {
 
 void TrackerRos::track(const ogr3mot::Detection3DArray::ConstPtr& message,
                        const Eigen::Isometry3d& fixed_from_sensor) {
+  const ::ros::WallTime started = ::ros::WallTime::now();
   Frame frame;
   frame.timestamp = message->header.stamp.toSec();
   frame.ego_pose = fixed_from_sensor;  // the sensor's position stands in for the ego's
@@ -361,6 +362,7 @@ void TrackerRos::track(const ogr3mot::Detection3DArray::ConstPtr& message,
   }
 
   const double latency = (::ros::Time::now() - message->header.stamp).toSec();
+  const double processing = (::ros::WallTime::now() - started).toSec();
   const std::lock_guard<std::mutex> lock(mutex_);
   for (std::size_t r = 0; r < kNumRejectReasons; ++r) {
     const auto reason = static_cast<RejectReason>(r);
@@ -374,6 +376,8 @@ void TrackerRos::track(const ogr3mot::Detection3DArray::ConstPtr& message,
     return;
   }
   ++published_;
+  processing_s_sum_ += processing;
+  max_processing_s_ = std::max(max_processing_s_, processing);
   last_error_.clear();
   last_latency_s_ = latency;
   max_latency_s_ = std::max(max_latency_s_, latency);
@@ -415,6 +419,9 @@ void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("graph build (ms, mean)", 1000.0 * stage_times_.graph_build / frames);
   status.add("classify (ms, mean)", 1000.0 * stage_times_.classify / frames);
   status.add("update (ms, mean)", 1000.0 * stage_times_.update / frames);
+  const double published = std::max<double>(1.0, static_cast<double>(published_));
+  status.add("frame processing (ms, mean)", 1000.0 * processing_s_sum_ / published);
+  status.add("frame processing (ms, max)", 1000.0 * max_processing_s_);
   status.add("end-to-end latency (s, last)", last_latency_s_);
   status.add("end-to-end latency (s, max)", max_latency_s_);
   status.add("deadline (s)", deadline_s_);

@@ -115,6 +115,9 @@ class TrackerRos {
   TrackerCounters tracker_counters_;
   StageTimes stage_times_;
   std::size_t active_tracks_ = 0;
+  // Wall time from a message's conversion to its tracks' publication, of published frames.
+  double processing_s_sum_ = 0.0;
+  double max_processing_s_ = 0.0;
   double last_latency_s_ = 0.0;
   double max_latency_s_ = 0.0;
   std::uint64_t deadline_misses_ = 0;

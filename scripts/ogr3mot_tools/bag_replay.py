@@ -200,7 +200,8 @@ def summary(replay: Replay, mot: ClearMot) -> str:
              f"{'ID switches':<24}{mot.id_switches}",
              f"{'answer latency (ms)':<24}median {1000 * latencies[len(latencies) // 2]:.1f}, "
              f"max {1000 * latencies[-1]:.1f}"]
-    for key in ("graph build (ms, mean)", "classify (ms, mean)", "update (ms, mean)", "active tracks"):
+    for key in ("graph build (ms, mean)", "classify (ms, mean)", "update (ms, mean)", "frame processing (ms, mean)",
+                "frame processing (ms, max)", "active tracks"):
         if key in replay.diagnostics:
-            lines.append(f"{key:<24}{replay.diagnostics[key]}")
+            lines.append(f"{key:<30}{replay.diagnostics[key]}")
     return "\n".join(lines)

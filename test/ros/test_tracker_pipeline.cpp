@@ -234,6 +234,10 @@ TEST_F(Pipeline, EndToEnd) {
   EXPECT_EQ(diagnosticValue("rejected detections: non_finite"), "1");
   EXPECT_EQ(diagnosticValue("rejected detections: unknown_class"), "1");
   EXPECT_FALSE(diagnosticValue("graph build (ms, mean)").empty());
+  // The nodelet's own time per frame, conversion to publication: above zero, mean <= max.
+  const double processing_mean = std::stod(diagnosticValue("frame processing (ms, mean)"));
+  EXPECT_GT(processing_mean, 0.0);
+  EXPECT_LE(processing_mean, std::stod(diagnosticValue("frame processing (ms, max)")));
   EXPECT_FALSE(diagnosticValue("input rate (Hz)").empty());
   const std::size_t answered = tracks_.size();
   EXPECT_EQ(answered + 1, 20u);
