@@ -57,7 +57,8 @@ def one_hot_graph(classes: list[int]) -> dict:
         features[row, 10 + c] = 1.0
     n = len(classes)
     return {"detection_features": features.numpy(), "track_features": torch.zeros(0, TRACK_DIM).numpy(),
-            "detection_edge_features": torch.rand(n - 1, 11).numpy(), "track_edge_features": torch.zeros(0, 3).numpy(),
+            "detection_edge_features": torch.rand(n - 1, DETECTION_EDGE_DIM).numpy(),
+            "track_edge_features": torch.zeros(0, TRACK_EDGE_DIM).numpy(),
             "detection_edge_source": torch.arange(1, n).numpy(), "detection_edge_target": torch.zeros(n - 1).numpy(),
             "track_edge_track_node": torch.zeros(0).numpy(), "track_edge_detection": torch.zeros(0).numpy(),
             "label_detection": torch.ones(n).numpy(), "label_detection_edge": torch.zeros(n - 1).numpy(),
