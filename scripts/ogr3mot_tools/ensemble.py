@@ -57,10 +57,12 @@ class NmpEnsemble(nn.Module):
 
 def write_ensemble(member_paths: Sequence[Path], out: Path) -> None:
     """Saves the ensemble of the exported models at member_paths to out, with a JSON sidecar: the
-    first member's (rate, config, settings), plus each member's file and training description."""
+    first member's (rate, config, settings), plus each member's file name and training
+    description."""
     members = [torch.jit.load(str(path), map_location="cpu").eval() for path in member_paths]
     ensemble = NmpEnsemble(members)
-    described = [{"file": str(path), **json.loads(m.training_info)} for path, m in zip(member_paths, members)]
+    # Members by file name: the folder they were made in means nothing where the ensemble is used.
+    described = [{"file": Path(path).name, **json.loads(m.training_info)} for path, m in zip(member_paths, members)]
     ensemble.training_info = json.dumps({"ensemble_of": described})
     ensemble.weights_sha256 = weights_digest(ensemble)
     out.parent.mkdir(parents=True, exist_ok=True)

@@ -203,6 +203,17 @@ def test_an_ensemble_scores_the_mean_of_its_members_in_cpp(scenes, tmp_path) -> 
 
 
 SHIPPED_MODELS = sorted((REPO_ROOT / "models").glob("*.pt"))
+SINGLE_MODELS = [m for m in SHIPPED_MODELS if "ensemble_of" not in json.loads(m.with_suffix(".json").read_text())]
+
+
+def networks_of(model: Path) -> list:
+    """A shipped file's scripted networks with their descriptions: an ensemble's members, or the
+    file itself."""
+    shipped = torch.jit.load(str(model)).eval()
+    info = json.loads(model.with_suffix(".json").read_text())
+    if "ensemble_of" not in info:
+        return [(shipped, info)]
+    return list(zip(shipped.members.children(), info["ensemble_of"]))
 
 
 def test_the_two_default_models_are_shipped_with_their_metadata() -> None:
@@ -231,20 +242,21 @@ def test_every_committed_model_loads_and_runs_in_cpp_as_in_python(model, scenes)
 @pytest.mark.parametrize("model", SHIPPED_MODELS, ids=lambda path: path.name)
 def test_the_inference_forward_gives_the_shipped_models_scores(model, scenes) -> None:
     # Today's forward runs the classifier heads after the last iteration only and skips that
-    # iteration's track-node update; the shipped files were scripted with heads after every
-    # iteration and every update: same weights, same scores.
-    info = json.loads(model.with_suffix(".json").read_text())
-    shipped = torch.jit.load(str(model)).eval()
-    network = NmpNetwork(iterations=info["iterations"], window_frames=info["window_frames"],
-                         use_velocity=info["use_velocity"], use_track_nodes=info.get("use_track_nodes", True),
-                         node_self_input=info.get("node_self_input", False))
-    network.load_state_dict(shipped.state_dict())
-    scripted = torch.jit.script(network.eval())
-    graphs = bindings().generate_graphs(str(scenes[1]), str(REPO_ROOT / info["config"]))
-    for g in graphs[4:8]:
-        with torch.no_grad():
-            for got, expected in zip(scripted(*graph_tensors(g)), shipped(*graph_tensors(g))):
-                torch.testing.assert_close(got, expected, atol=1e-5, rtol=0)
+    # iteration's track-node update; a file scripted on an older forward (heads after every
+    # iteration and every update) gives the same scores with the same weights. An ensemble's
+    # members are checked one by one.
+    config = json.loads(model.with_suffix(".json").read_text())["config"]
+    graphs = bindings().generate_graphs(str(scenes[1]), str(REPO_ROOT / config))
+    for shipped, info in networks_of(model):
+        network = NmpNetwork(iterations=info["iterations"], window_frames=info["window_frames"],
+                             use_velocity=info["use_velocity"], use_track_nodes=info.get("use_track_nodes", True),
+                             node_self_input=info.get("node_self_input", False))
+        network.load_state_dict(shipped.state_dict())
+        scripted = torch.jit.script(network.eval())
+        for g in graphs[4:8]:
+            with torch.no_grad():
+                for got, expected in zip(scripted(*graph_tensors(g)), shipped(*graph_tensors(g))):
+                    torch.testing.assert_close(got, expected, atol=1e-5, rtol=0)
 
 
 def test_the_fused_inference_layer_computes_relu_of_linear_and_trains_as_one() -> None:
@@ -258,7 +270,7 @@ def test_the_fused_inference_layer_computes_relu_of_linear_and_trains_as_one() -
         assert layer(torch.empty(0, 5)).shape == (0, 4)
 
 
-@pytest.mark.parametrize("model", SHIPPED_MODELS, ids=lambda path: path.name)
+@pytest.mark.parametrize("model", SINGLE_MODELS, ids=lambda path: path.name)
 def test_a_rescripted_shipped_model_keeps_its_weights_and_gives_its_scores_in_cpp(model, scenes, tmp_path) -> None:
     # The shipped files predate the fused layers: scripted again, their weights run on today's
     # forward, in C++ (frozen and optimised for inference on the CPU) as in Python.
