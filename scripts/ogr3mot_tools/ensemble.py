@@ -56,19 +56,20 @@ class NmpEnsemble(nn.Module):
 
 
 def write_ensemble(member_paths: Sequence[Path], out: Path) -> None:
-    """Saves the ensemble of the exported models at member_paths to out, with a JSON sidecar: the
-    first member's (rate, config, settings), plus each member's file name and training
+    """Saves the ensemble of the exported models at member_paths to out. Its description (inside
+    the model as training_info, and as the JSON sidecar) is the first member's (rate, config,
+    settings, schema) without its training curve, plus each member's file name and training
     description."""
     members = [torch.jit.load(str(path), map_location="cpu").eval() for path in member_paths]
     ensemble = NmpEnsemble(members)
     # Members by file name: the folder they were made in means nothing where the ensemble is used.
     described = [{"file": Path(path).name, **json.loads(m.training_info)} for path, m in zip(member_paths, members)]
-    ensemble.training_info = json.dumps({"ensemble_of": described})
+    description = json.loads(Path(member_paths[0]).with_suffix(".json").read_text())
+    description.pop("history", None)
+    description.pop("head_metrics", None)
+    description["ensemble_of"] = described
+    ensemble.training_info = json.dumps(description)
     ensemble.weights_sha256 = weights_digest(ensemble)
     out.parent.mkdir(parents=True, exist_ok=True)
     torch.jit.script(ensemble).save(str(out))
-    sidecar = json.loads(Path(member_paths[0]).with_suffix(".json").read_text())
-    sidecar.pop("history", None)
-    sidecar.pop("head_metrics", None)
-    sidecar["ensemble_of"] = described
-    out.with_suffix(".json").write_text(json.dumps(sidecar, indent=2))
+    out.with_suffix(".json").write_text(json.dumps(description, indent=2))

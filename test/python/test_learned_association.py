@@ -185,7 +185,12 @@ def test_an_ensemble_scores_the_mean_of_its_members_in_cpp(scenes, tmp_path) -> 
         paths.append(tmp_path / f"member{seed}.pt")
         export(NmpNetwork(iterations=1), paths[-1], TrainingConfig(iterations=1, seed=seed), {"seed": seed})
     write_ensemble(paths, tmp_path / "ensemble.pt")
-    assert len(json.loads((tmp_path / "ensemble.json").read_text())["ensemble_of"]) == 2
+    # One description inside the model and beside it: the members by file name, the shared
+    # settings at the top as any model's.
+    info = json.loads(torch.jit.load(str(tmp_path / "ensemble.pt")).training_info)
+    assert info == json.loads((tmp_path / "ensemble.json").read_text())
+    assert [m["file"] for m in info["ensemble_of"]] == ["member1.pt", "member2.pt"]
+    assert info["iterations"] == 1 and "history" not in info
     cpp = py.NmpClassifier(str(tmp_path / "ensemble.pt"), "cpu", 3, True)  # its weights digest checked
     members = [torch.jit.load(str(path)).eval() for path in paths]
     for g in py.generate_graphs(str(scenes[1]), str(CONFIG))[4:8]:
