@@ -6,6 +6,7 @@ window_frames: 3              # T, frames in the graph (paper: 3)
 reset_on_jump_back: 1.0       # a frame this much older than the last resets the tracker
 output_coasting_tracks: true  # also report tracks not matched in the newest frame (docs/benchmarks.md)
 held_back_score_scale: 1.0    # ours: coasting and preliminary outputs' tracking_score times this
+report_tentative: false       # ours: tentative births reported at once, flagged unconfirmed
 min_score: 0.0                # detections below this score never reach the graph
 residual_tracks:              # ours: the detections no track took, as low-score tracks (docs/parameters.md)
   report: false

@@ -12,6 +12,7 @@
   <arg name="tf_queue_size" default="5" doc="detections waiting for transforms; the oldest is dropped and counted beyond"/>
   <arg name="deadline" default="0.1" doc="s, end-to-end latency budget reported by the diagnostics"/>
   <arg name="input_timeout" default="1.0" doc="s (wall time) without detections after the first before the diagnostics warn"/>
+  <arg name="publish_unconfirmed" default="false" doc="also publish boxes reported only for ranking (Track3D.confirmed false: tentative births, preliminaries, residual chains)"/>
   <!-- The default: the shipped learned model (2 Hz rules, cuda with a CPU fallback), ahead of the
        heuristic on every held-out detector profile (docs/benchmarks.md). The heuristic with the
        paper's rules: config:=$(find ogr3mot)/config/tracker.yaml. -->
@@ -37,6 +38,7 @@
     <param name="tf_queue_size" value="$(arg tf_queue_size)"/>
     <param name="deadline" value="$(arg deadline)"/>
     <param name="input_timeout" value="$(arg input_timeout)"/>
+    <param name="publish_unconfirmed" value="$(arg publish_unconfirmed)"/>
     <param if="$(eval classifier != '')" name="classifier" value="$(arg classifier)"/>
     <param if="$(eval model != '')" name="model_path" value="$(arg model)"/>
     <param if="$(eval device != '')" name="device" value="$(arg device)"/>

@@ -12,6 +12,11 @@ string label
 # Confidence that this is a real object track, in [0, 1] (definition: docs/parameters.md).
 float32 tracking_score
 
+# False for a box reported only so that score-ranked metrics see it (a tentative birth, a
+# preliminary detection, a residual chain: docs/ros.md "Confirmed and unconfirmed boxes"). The
+# tracker nodelet publishes such boxes only with ~publish_unconfirmed; act on confirmed ones.
+bool confirmed
+
 float64 age                # seconds since the track was born
 uint32 hits                # matched detections so far
 float64 time_since_update  # seconds since the last matched detection (0 = matched this sweep)

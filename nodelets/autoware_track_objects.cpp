@@ -24,7 +24,7 @@ void AutowareTrackObjects::convert(const ogr3mot::Track3DArray& tracks, Output& 
     object.id = track.id;
     object.label = autowareLabel(track.label);
     object.score = track.tracking_score;
-    object.valid = true;
+    object.valid = track.confirmed;
     object.space_frame = tracks.header.frame_id;
     object.pose = track.pose;
     object.dimensions = track.size;

@@ -45,6 +45,7 @@ ogr3mot::Track3D toTrackMessage(const Track& track) {
   message.velocity.z = track.velocity.z();
   message.label = std::string(className(track.object_class));
   message.tracking_score = static_cast<float>(track.tracking_score);
+  message.confirmed = track.confirmed;
   message.age = track.age;
   message.hits = track.hits;
   message.time_since_update = track.time_since_update;

@@ -56,7 +56,8 @@ visualization_msgs::MarkerArray::Ptr TrackMarkers::trackMarkers(
   std::set<std::uint32_t> present;
   for (const ogr3mot::Track3D& track : tracks.tracks) {
     present.insert(track.id);
-    const std_msgs::ColorRGBA colour = colourOf(track.id);
+    std_msgs::ColorRGBA colour = colourOf(track.id);
+    if (!track.confirmed) colour.a = 0.25F;  // published only with ~publish_unconfirmed
 
     visualization_msgs::Marker box =
         baseMarker(tracks.header, "boxes", track.id, visualization_msgs::Marker::CUBE);

@@ -45,6 +45,7 @@ TrackerRos::TrackerRos(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   pnh_.param("tf_queue_size", tf_queue_size, tf_queue_size);
   pnh_.param("tf_timeout", tf_timeout_s_, tf_timeout_s_);
   pnh_.param("input_timeout", input_timeout_s_, input_timeout_s_);
+  pnh_.param("publish_unconfirmed", publish_unconfirmed_, publish_unconfirmed_);
 
   config_ = readPipelineConfig(pnh_);
   tracker_ =
@@ -349,12 +350,19 @@ void TrackerRos::track(const ogr3mot::Detection3DArray::ConstPtr& message,
 
   const FrameOutcome outcome = tracker_->step(frame);
   boost::shared_ptr<ogr3mot::Track3DArray> output;
+  std::uint64_t withheld = 0;
   if (outcome != FrameOutcome::kRejectedOutOfOrder) {
     output = boost::make_shared<ogr3mot::Track3DArray>();
     output->header.stamp = message->header.stamp;
     output->header.frame_id = fixed_frame_;
     output->tracks.reserve(tracker_->tracks().size());
-    for (const Track& track : tracker_->tracks()) output->tracks.push_back(toTrackMessage(track));
+    for (const Track& track : tracker_->tracks()) {
+      if (!track.confirmed && !publish_unconfirmed_) {
+        ++withheld;
+        continue;
+      }
+      output->tracks.push_back(toTrackMessage(track));
+    }
   }
   if (output) {
     publisher_.publish(boost::shared_ptr<const ogr3mot::Track3DArray>(output));
@@ -371,6 +379,7 @@ void TrackerRos::track(const ogr3mot::Detection3DArray::ConstPtr& message,
   tracker_counters_ = tracker_->counters();
   stage_times_ = tracker_->stageTimes();
   active_tracks_ = tracker_->updater().tracks().size();
+  unconfirmed_withheld_ += withheld;
   if (!output) {
     countDrop("out_of_order");
     return;
@@ -414,6 +423,7 @@ void TrackerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("input rate (Hz)", input_rate);
   status.add("messages received", received_);
   status.add("messages published", published_);
+  status.add("unconfirmed boxes withheld", unconfirmed_withheld_);
   status.add("messages dropped", dropped);
   for (const auto& [reason, count] : drops_) status.add("dropped: " + reason, count);
   status.add("graph build (ms, mean)", 1000.0 * stage_times_.graph_build / frames);

@@ -38,6 +38,8 @@ namespace ogr3mot::ros {
 //   ~deadline (0.1 s)      end-to-end latency budget reported by the diagnostics
 //   ~input_timeout (1 s)   diagnostics WARN when no detections arrived for this long (wall
 //                          time) after the first
+//   ~publish_unconfirmed (false)  also publish boxes the core reports only for ranking
+//                          (Track::confirmed false); counted as withheld when off
 //   ~output_frame ("")     when set: the tracks also on local_tracks in this frame (e.g.
 //                          base_link), at the input stamp, for planners
 // Detection stamps more than a minute from the ROS clock (a bag played without sim time) get
@@ -85,6 +87,7 @@ class TrackerRos {
   double deadline_s_ = 0.1;
   double tf_timeout_s_ = 0.2;
   double input_timeout_s_ = 1.0;
+  bool publish_unconfirmed_ = false;
   // The nodelet's name (its private namespace; the node's in the plain node): the logger of
   // every message, and its first word.
   std::string name_;
@@ -110,6 +113,7 @@ class TrackerRos {
   bool clock_mismatch_warned_ = false;  // stamps far from the ROS clock: warned once
   std::uint64_t service_resets_ = 0;    // ~reset calls
   std::uint64_t published_ = 0;
+  std::uint64_t unconfirmed_withheld_ = 0;  // boxes kept off `tracks` (publish_unconfirmed off)
   std::map<std::string, std::uint64_t> drops_;
   RejectionCounter rejected_labels_;
   TrackerCounters tracker_counters_;

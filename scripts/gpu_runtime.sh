@@ -39,8 +39,9 @@ cmake --build "${build}" -j"$(nproc)" --target ogr3mot_track >>"${out}/cmake.log
   { tail -n 40 "${out}/cmake.log"; exit 1; }
 binary="$(find "${build}" -name ogr3mot_track -type f -perm -u+x | head -n 1)"
 
-# set:config:model; each runs in every mode below.
-cases=("kitti:kitti_nmp:kitti" "dense:synthetic_nmp:synthetic")
+# set:config:model, each run in every mode below; OGR3MOT_GPU_CASES replaces the list (e.g.
+# "kitti:kitti_ensemble_nmp:kitti_ensemble", config/<config>.yaml with models/<model>.pt).
+read -r -a cases <<<"${OGR3MOT_GPU_CASES:-kitti:kitti_nmp:kitti dense:synthetic_nmp:synthetic}"
 for case in "${cases[@]}"; do
   IFS=: read -r set config model <<<"${case}"
   # mode:cuda_graphs:cuda_precision
@@ -57,13 +58,13 @@ for case in "${cases[@]}"; do
     echo "== ${set}, ${model}.pt, ${mode}"
     python3 "${repo_root}/scripts/benchmark_runtime.py" "${input[@]}" --config "${config_file}" --classifier nmp \
       --model "${repo_root}/models/${model}.pt" --device "${device}" --binary "${binary}" --repeat "${repeat}" \
-      --json "${out}/${set}_${mode}.json" --results "${out}/${set}_${mode}_results.json"
+      --json "${out}/${set}_${model}_${mode}.json" --results "${out}/${set}_${model}_${mode}_results.json"
   done
   for mode in cuda cuda_graphs cuda_graphs_tf32; do
-    if cmp -s "${out}/${set}_cpu_results.json" "${out}/${set}_${mode}_results.json"; then
-      echo "${set}: ${mode} tracked exactly what the CPU tracked (results files identical)"
+    if cmp -s "${out}/${set}_${model}_cpu_results.json" "${out}/${set}_${model}_${mode}_results.json"; then
+      echo "${set}, ${model}.pt: ${mode} tracked exactly what the CPU tracked (results files identical)"
     else
-      echo "${set}: ${mode} results differ from the CPU's"
+      echo "${set}, ${model}.pt: ${mode} results differ from the CPU's"
     fi
   done
 done 2>&1 | tee "${out}/runtime.txt"

@@ -192,6 +192,7 @@ void applyPipelineFile(const std::string& path, PipelineConfig& config, int dept
   root.readInRange("reset_on_jump_back", tracker.reset_on_jump_back, 0.0, 3600.0);
   root.read("output_coasting_tracks", tracker.output_coasting_tracks);
   root.readInRange("held_back_score_scale", tracker.held_back_score_scale, 1e-6, 1.0);
+  root.read("report_tentative", tracker.report_tentative);
   root.readInRange("min_score", tracker.validator.min_score, kThresholdRange.low,
                    kThresholdRange.high);
   root.read("classifier", config.classifier);

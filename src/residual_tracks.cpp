@@ -55,6 +55,7 @@ void ResidualTracks::step(const std::vector<Detection>& detections,
     track.tracking_score = config_.score_scale * residual.score_sum / residual.hits;
     track.age = residual.age;
     track.hits = residual.hits;
+    track.confirmed = false;
     out.push_back(track);
   }
   std::swap(last_, current_);

@@ -352,6 +352,7 @@ void TrackUpdater::appendPreliminary(const FrameWindow& window, std::vector<Trac
     track.hits = 1;
     track.tracking_score =
         combineTrackScore(config_.track_score, detection.score, preliminary_probability_[p]);
+    track.confirmed = false;
     out.push_back(track);
   }
 }

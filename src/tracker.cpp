@@ -202,10 +202,11 @@ FrameOutcome Tracker::step(const Frame& frame) {
   output_.clear();
   for (std::size_t i = 0; i < updater_.tracks().size(); ++i) {
     const TrackRecord& record = updater_.tracks()[i];
-    if (record.tentative) continue;
+    if (record.tentative && !config_.report_tentative) continue;
     const bool updated = frame.timestamp - record.last_update_time < kUpdatedEpsilon;
     if (!updated && !config_.output_coasting_tracks) continue;
     output_.push_back(updater_.snapshot(i, frame.timestamp));
+    output_.back().confirmed = !record.tentative;
     if (!updated) output_.back().tracking_score *= config_.held_back_score_scale;
   }
   const std::size_t first_preliminary = output_.size();

@@ -61,6 +61,7 @@ std::unordered_map<std::string, std::vector<Track>> readTrackingResults(const st
           throw TrackingResultsError(path + ": sample " + token + ": unknown class '" + name + "'");
         track.object_class = *object_class;
         track.tracking_score = b.value("tracking_score", 0.0);
+        track.confirmed = b.value("confirmed", true);
         tracks.push_back(track);
       } catch (const nlohmann::json::exception& error) {
         throw TrackingResultsError(path + ": sample " + token + ": bad box: " + error.what());

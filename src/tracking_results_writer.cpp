@@ -49,6 +49,9 @@ void TrackingResultsWriter::addSample(const std::string& sample_token, const std
         {"tracking_id", scene + "_" + std::to_string(track->id)},
         {"tracking_name", std::string(className(track->object_class))},
         {"tracking_score", track->tracking_score},
+        // Ours, beside the devkit's keys (it reads only its own): false for boxes reported
+        // only for ranking (Track::confirmed).
+        {"confirmed", track->confirmed},
     });
   }
   if (samples_ > 0) out_ << ',';

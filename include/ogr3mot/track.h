@@ -20,6 +20,9 @@ struct Track {
   std::uint32_t hits = 0;          // number of matched detections
   Eigen::Matrix3d position_covariance = Eigen::Matrix3d::Zero();
   Eigen::Matrix3d velocity_covariance = Eigen::Matrix3d::Zero();
+  // False for what is reported only so that score-ranked metrics see it (tentative births,
+  // preliminary detections, residual chains): a planner acts on confirmed tracks only.
+  bool confirmed = true;
 };
 
 }  // namespace ogr3mot

@@ -31,6 +31,9 @@ struct TrackerConfig {
   // unconfirmed preliminary ranks last and a confirmed one lowers only short tracks' means.
   // 1 = scored like updated tracks.
   double held_back_score_scale = 1.0;
+  // Our option (not in the paper): also report tentative births (updater.confirm_threshold) at
+  // once, with their score and Track::confirmed false, until a second detection confirms them.
+  bool report_tentative = false;
   ResidualTracksConfig residual;
   IdContinuityConfig id_continuity;
   DetectionValidatorConfig validator;

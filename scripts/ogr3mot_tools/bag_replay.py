@@ -123,6 +123,7 @@ class Replay:
     latencies_s: List[float] = field(default_factory=list)
     scored: List[Tuple[List[PlanarBox], List[PlanarBox]]] = field(default_factory=list)
     tracks: List[object] = field(default_factory=list)  # per frame played: its Track3DArray or None
+    unconfirmed: int = 0  # boxes with confirmed false among the answers
     diagnostics: Dict[str, str] = field(default_factory=dict)
 
 
@@ -183,6 +184,7 @@ class LockstepPlayer:
             if not answered:
                 continue
             replay.answered += 1
+            replay.unconfirmed += sum(not t.confirmed for t in tracks.tracks)
             replay.latencies_s.append(time.time() - start)
             if frame.ground_truth is not None:
                 centre = frame.sensor_position()
@@ -201,7 +203,7 @@ def summary(replay: Replay, mot: ClearMot) -> str:
              f"{'answer latency (ms)':<24}median {1000 * latencies[len(latencies) // 2]:.1f}, "
              f"max {1000 * latencies[-1]:.1f}"]
     for key in ("graph build (ms, mean)", "classify (ms, mean)", "update (ms, mean)", "frame processing (ms, mean)",
-                "frame processing (ms, max)", "active tracks"):
+                "frame processing (ms, max)", "active tracks", "unconfirmed boxes withheld"):
         if key in replay.diagnostics:
             lines.append(f"{key:<30}{replay.diagnostics[key]}")
     return "\n".join(lines)

@@ -79,7 +79,7 @@ class FrameConverter:
             self._fill_box(message, g.box)
             if g.velocity is not None:
                 message.velocity.x, message.velocity.y = g.velocity
-            message.label, message.tracking_score = g.object_class, 1.0
+            message.label, message.tracking_score, message.confirmed = g.object_class, 1.0, True
             truth.tracks.append(message)
         return FrameMessages(TFMessage([tf]), detections, truth)
 

@@ -112,8 +112,9 @@ inline geometry_msgs::Pose yawedPose(double x, double y, double z, double yaw) {
   return p;
 }
 
-// Two tracks in `frame` for the output adapters: a pedestrian (id 17, one detection so far) and
-// a truck (id 18, five), length != width, yaw -1.2 rad, a non-zero velocity and covariance.
+// Two tracks in `frame` for the output adapters: a pedestrian (id 17, one detection so far, an
+// unconfirmed tentative birth) and a truck (id 18, five, confirmed), length != width, yaw
+// -1.2 rad, a non-zero velocity and covariance.
 inline ogr3mot::Track3DArray::Ptr walkerAndTruck(const std::string& frame) {
   auto tracks = boost::make_shared<ogr3mot::Track3DArray>();
   tracks->header.stamp = ::ros::Time(7.5);
@@ -129,12 +130,14 @@ inline ogr3mot::Track3DArray::Ptr walkerAndTruck(const std::string& frame) {
   walker.velocity.x = 1.1;
   walker.velocity.y = 0.4;
   walker.hits = 1;
+  walker.confirmed = false;
   walker.position_covariance = {0.25, 0, 0, 0, 0.36, 0, 0, 0, 0.01};
   ogr3mot::Track3D truck = walker;
   truck.id = 18;
   truck.label = "truck";
   truck.tracking_score = 0.9F;
   truck.hits = 5;
+  truck.confirmed = true;
   tracks->tracks = {walker, truck};
   return tracks;
 }

@@ -25,6 +25,8 @@ class BagRegression(unittest.TestCase):
         self.assertGreaterEqual(replay.answered / max(1, replay.frames), min_answered, report)
         self.assertGreaterEqual(mot.mota, min_mota, report)
         self.assertLessEqual(mot.id_switches, max_id_switches, report)
+        # The nodelet's default keeps boxes reported only for ranking off the topic a planner reads.
+        self.assertEqual(replay.unconfirmed, 0, report)
 
 
 if __name__ == "__main__":

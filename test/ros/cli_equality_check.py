@@ -2,8 +2,9 @@
 """rostest node: the nodelet pipeline and the offline CLI are the same tracker. A sequence file is
 played through the running tracker nodelet in lockstep (detections in the sensor frame, the ego
 pose on /tf) and tracked by ogr3mot_track from the file; every frame must give the same tracks:
-ids, classes, positions, sizes and scores (test/ros/cli_equality.test passes the file, the config
-and the classifier as private params)."""
+ids, classes, positions, sizes, scores and the confirmed flags (test/ros/cli_equality.test passes
+the file, the config and the classifier as private params, and has the nodelet publish unconfirmed
+boxes too)."""
 import json
 import math
 import subprocess
@@ -66,6 +67,7 @@ class CliEquality(unittest.TestCase):
                 self.assertAlmostEqual(length, track.size.x, delta=POSITION_TOLERANCE_M, msg=where)
                 self.assertAlmostEqual(width, track.size.y, delta=POSITION_TOLERANCE_M, msg=where)
                 self.assertAlmostEqual(box["tracking_score"], track.tracking_score, delta=SCORE_TOLERANCE, msg=where)
+                self.assertEqual(box["confirmed"], track.confirmed, where)
                 compared += 1
         print(f"{compared} tracks in {len(frames)} frames equal", flush=True)
         self.assertGreater(compared, 10 * len(frames) // 2)

@@ -109,7 +109,7 @@ TEST(AutowareAdapters, TracksOutCarryIdLabelScoreAndVelocity) {
   EXPECT_EQ(person.id, 17U);
   EXPECT_EQ(person.label, "person");
   EXPECT_FLOAT_EQ(person.score, 0.65F);
-  EXPECT_TRUE(person.valid);
+  EXPECT_FALSE(person.valid);  // unconfirmed
   EXPECT_EQ(person.space_frame, "map");
   EXPECT_EQ(person.pose, walker.pose);
   EXPECT_EQ(person.dimensions, walker.size);
@@ -122,6 +122,7 @@ TEST(AutowareAdapters, TracksOutCarryIdLabelScoreAndVelocity) {
   EXPECT_EQ(result.objects[1].label, "truck");
   EXPECT_EQ(result.objects[1].id, 18U);
   EXPECT_TRUE(result.objects[1].velocity_reliable);
+  EXPECT_TRUE(result.objects[1].valid);
 }
 
 int main(int argc, char** argv) {

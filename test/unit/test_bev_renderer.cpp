@@ -100,6 +100,7 @@ TEST(TrackingResultsReader, ReadsBackWhatTheWriterWrote) {
   track.box.yaw = 2.5;
   track.object_class = ObjectClass::kTruck;
   track.tracking_score = 0.75;
+  track.confirmed = false;
   {
     TrackingResultsWriter writer(path);
     writer.addSample("token-a", "scene-1", {track});
@@ -113,6 +114,7 @@ TEST(TrackingResultsReader, ReadsBackWhatTheWriterWrote) {
   EXPECT_EQ(read.object_class, ObjectClass::kTruck);
   EXPECT_NEAR(read.box.yaw, 2.5, 1e-9);
   EXPECT_NEAR(read.box.length, 4.4, 1e-12);
+  EXPECT_FALSE(read.confirmed);
   EXPECT_TRUE(results.at("token-b").empty());
   EXPECT_THROW(readTrackingResults(path + ".missing"), TrackingResultsError);
 }

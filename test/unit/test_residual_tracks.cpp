@@ -110,8 +110,10 @@ TEST(Tracker, ResidualTracksReportTheDetectionsNoTrackTookWithoutChangingTheTrac
       EXPECT_EQ(with_residual[k][i].box.center, plain[k][i].box.center);
       EXPECT_EQ(with_residual[k][i].hits, plain[k][i].hits);
       EXPECT_EQ(with_residual[k][i].tracking_score, plain[k][i].tracking_score);
+      EXPECT_TRUE(with_residual[k][i].confirmed);
     }
     const Track& residual = with_residual[k].back();
+    EXPECT_FALSE(residual.confirmed);  // reported for ranking only
     EXPECT_DOUBLE_EQ(residual.box.center.x(), 30.0 + static_cast<double>(k));
     EXPECT_NEAR(residual.tracking_score, 0.004, 1e-12);
     residual_ids.insert(residual.id);

@@ -127,6 +127,7 @@ TEST(TrackingResultsWriter, WritesEverySampleAndCapsBoxesByScore) {
       tracks[i].box.yaw = M_PI / 2;
       tracks[i].tracking_score = 0.1 * (i + 1);
     }
+    tracks[1].confirmed = false;
     writer.addSample("empty-sample", "scene", {});
     writer.addSample("busy-sample", "scene", tracks);
     writer.close();
@@ -145,5 +146,7 @@ TEST(TrackingResultsWriter, WritesEverySampleAndCapsBoxesByScore) {
   EXPECT_NEAR(boxes[0]["rotation"][0].get<double>(), std::cos(M_PI / 4), 1e-12);
   EXPECT_NEAR(boxes[0]["rotation"][3].get<double>(), std::sin(M_PI / 4), 1e-12);
   EXPECT_DOUBLE_EQ(boxes[0]["size"][1].get<double>(), 4.0);  // (width, length, height)
+  EXPECT_TRUE(boxes[0]["confirmed"].get<bool>());
+  EXPECT_FALSE(boxes[1]["confirmed"].get<bool>());
   std::remove(path.c_str());
 }

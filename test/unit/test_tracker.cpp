@@ -80,11 +80,13 @@ TEST(Tracker, PreliminaryDetectionsAreReportedUnderTheIdTheirTrackTakes) {
   EXPECT_EQ(first.hits, 1u);
   EXPECT_DOUBLE_EQ(first.box.center.x(), 0.0);
   EXPECT_NEAR(first.tracking_score, 0.7, 1e-12);
+  EXPECT_FALSE(first.confirmed);
 
   tracker.step(makeFrame(0.5, {car(1.0, 0.5, 1)}));
   ASSERT_EQ(tracker.tracks().size(), 1u);
   EXPECT_EQ(tracker.tracks()[0].id, first.id);  // confirmed under the same id
   EXPECT_EQ(tracker.tracks()[0].hits, 2u);
+  EXPECT_TRUE(tracker.tracks()[0].confirmed);
 
   // A preliminary that is never confirmed burns its id: the next object gets a new one.
   tracker.step(makeFrame(1.0, {car(1.5, 0.75, 1), car(40.0, 0.0, 2)}));
@@ -229,6 +231,38 @@ TEST(Tracker, TentativeBirthsAreReportedOnlyOnceASecondDetectionConfirmsThem) {
   Tracker reporting(config, std::make_unique<NodeProbabilityClassifier>(), sink);
   reporting.step(makeFrame(0.0, {car(0.0, 0.0, 1), car(0.0, 40.0, 2)}));
   EXPECT_EQ(reporting.tracks().size(), 2u);
+}
+
+// report_tentative: the same tentative births are reported at once, with their score and
+// confirmed false, and the same id turns confirmed when a second detection joins it; the tracks
+// are those of births reported without a confirmation threshold.
+TEST(Tracker, ReportedTentativeBirthsAreFlaggedUnconfirmedUntilASecondDetection) {
+  TrackerConfig config = config2Hz();
+  config.updater.birth_threshold = 0.5F;
+  config.updater.confirm_threshold = 0.7F;
+  config.report_tentative = true;
+  SilentSink sink;
+  Tracker tentative(config, std::make_unique<NodeProbabilityClassifier>(), sink);
+  config.updater.confirm_threshold = 0.0F;
+  config.report_tentative = false;
+  Tracker at_once(config, std::make_unique<NodeProbabilityClassifier>(), sink);
+  const std::vector<Frame> frames = {makeFrame(0.0, {car(0.0, 0.0, 1), car(0.0, 40.0, 2)}),
+                                     makeFrame(0.5, {car(1.0, 0.0, 1)}),
+                                     makeFrame(1.0, {car(2.0, 0.0, 1)})};
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    tentative.step(frames[k]);
+    at_once.step(frames[k]);
+    ASSERT_EQ(tentative.tracks().size(), at_once.tracks().size()) << "frame " << k;
+    for (std::size_t i = 0; i < tentative.tracks().size(); ++i) {
+      const Track& track = tentative.tracks()[i];
+      EXPECT_EQ(track.id, at_once.tracks()[i].id);
+      EXPECT_EQ(track.box.center, at_once.tracks()[i].box.center);
+      EXPECT_EQ(track.tracking_score, at_once.tracks()[i].tracking_score);
+      EXPECT_EQ(track.confirmed, track.hits >= 2) << "frame " << k << ", track " << track.id;
+      EXPECT_TRUE(at_once.tracks()[i].confirmed);
+    }
+  }
+  EXPECT_EQ(tentative.tracks().size(), 1u);  // the second object was never seen again
 }
 
 // budget.max_tracks: a clutter storm cannot grow the track set without bound; births beyond it
