@@ -26,10 +26,13 @@ def main() -> int:
     parser.add_argument("--out", type=Path, required=True, help="folder for the reports")
     parser.add_argument("--title", default=None, help="plot title (default: the results file name)")
     parser.add_argument("--verbose", action="store_true", help="show the devkit's own output")
+    parser.add_argument("--confirmed-only", action="store_true",
+                        help="score only boxes whose 'confirmed' key is not false (what the tracker nodelet "
+                             "publishes by default; docs/ros.md)")
     args = parser.parse_args()
 
     metrics = evaluate_tracking(args.results, args.dataroot, args.version, args.split, args.out,
-                                verbose=args.verbose)
+                                verbose=args.verbose, confirmed_only=args.confirmed_only)
     write_report(metrics, args.out, args.title or args.results.stem)
     print(markdown_table(metrics), end="")
     return 0

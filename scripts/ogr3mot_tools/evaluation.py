@@ -74,13 +74,26 @@ def hota_and_idf1(tracks_gt: dict, tracks_pred: dict, class_names: list[str]) ->
     return out
 
 
+def confirmed_boxes_only(results: Path, out: Path) -> Path:
+    """Writes `results` without the boxes whose 'confirmed' key is false (what the tracker
+    nodelet publishes by default) to `out`; boxes without the key count as confirmed."""
+    data = json.loads(Path(results).read_text())
+    data["results"] = {token: [b for b in boxes if b.get("confirmed", True)]
+                       for token, boxes in data["results"].items()}
+    out.write_text(json.dumps(data))
+    return out
+
+
 def evaluate_tracking(results: Path, dataroot: Path, version: str, split: str,
-                      output_dir: Path, verbose: bool = False) -> dict[str, Any]:
-    """Runs the devkit and trackeval; returns {'overall': {...}, 'per_class': {cls: {...}}}."""
+                      output_dir: Path, verbose: bool = False, confirmed_only: bool = False) -> dict[str, Any]:
+    """Runs the devkit and trackeval; returns {'overall': {...}, 'per_class': {cls: {...}}}.
+    confirmed_only: scores only the confirmed boxes (a copy in output_dir)."""
     from nuscenes.eval.common.config import config_factory
     from nuscenes.eval.tracking.evaluate import TrackingEval
 
     output_dir.mkdir(parents=True, exist_ok=True)
+    if confirmed_only:
+        results = confirmed_boxes_only(results, output_dir / "confirmed_results.json")
     if not any(json.loads(Path(results).read_text())["results"].values()):
         return no_tracks_metrics(results, split, version)
     config = config_factory("tracking_nips_2019")

@@ -45,6 +45,25 @@ def test_ground_truth_as_tracks_is_perfect(dataset, tmp_path) -> None:
     assert list(metrics["per_class"]) == ["car"]
 
 
+def test_confirmed_only_leaves_out_the_boxes_reported_for_ranking(dataset, tmp_path) -> None:
+    root, scenes = dataset
+    results = tmp_path / "gt_and_clutter.json"
+    submit_ground_truth(scenes, results)
+    data = json.loads(results.read_text())
+    for boxes in data["results"].values():
+        for box in boxes:
+            box["confirmed"] = True
+        clutter = dict(boxes[0], tracking_id="clutter", translation=[30.0, 30.0, 1.0], tracking_score=0.2)
+        boxes.append(dict(clutter, confirmed=False))
+    results.write_text(json.dumps(data))
+    everything = evaluate_tracking(results, root, VERSION, "tiny_val", tmp_path / "all")["overall"]
+    confirmed = evaluate_tracking(results, root, VERSION, "tiny_val", tmp_path / "confirmed",
+                                  confirmed_only=True)["overall"]
+    assert everything["hota"] < 0.95  # the clutter counts as false positives
+    assert confirmed["hota"] == pytest.approx(1.0)
+    assert confirmed["amota"] > 0.99
+
+
 def test_results_without_any_box_score_zero_instead_of_crashing_the_devkit(dataset, tmp_path) -> None:
     root, scenes = dataset
     results = tmp_path / "empty.json"
