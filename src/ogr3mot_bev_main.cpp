@@ -20,6 +20,7 @@ constexpr const char* kUsage = R"(usage: ogr3mot_bev --sequence FILE --output PA
 
   --sequence FILE   sequence file (docs/data_format.md): detections, ego poses, ground truth
   --results FILE    nuScenes tracking results JSON (e.g. from ogr3mot_track); without it, no tracks
+                    (its confirmed boxes: what the tracker nodelet publishes by default)
   --output PATH     *.png: one frame (see --frame); *.mp4 or *.avi: a video of all frames;
                     anything else: a folder of frame-NNNN.png
   --frame K         frame index for a PNG (default: the last; earlier frames draw the trails)
@@ -78,7 +79,9 @@ BevFrame bevFrame(const Sequence& sequence, std::size_t k, const std::vector<Tra
   for (const Detection& d : f.frame.detections)
     out.detections.push_back({d.box, d.object_class, 0});
   if (tracks != nullptr) {
-    for (const Track& t : *tracks) out.tracks.push_back({t.box, t.object_class, t.id});
+    for (const Track& t : *tracks) {
+      if (t.confirmed) out.tracks.push_back({t.box, t.object_class, t.id});
+    }
   }
   if (ground_truth) {
     for (const GroundTruthBox& g : f.ground_truth)

@@ -55,6 +55,12 @@ TEST_F(PipelineConfigTest, ShippedConfigsLoad) {
   EXPECT_DOUBLE_EQ(nuscenes.tracker.residual.score_scale, 0.01);
   EXPECT_FALSE(nuscenes.tracker.id_continuity.enabled);
   EXPECT_DOUBLE_EQ(nuscenes.tracker.id_continuity.max_gap, 0.35);
+  EXPECT_FALSE(nuscenes.tracker.report_tentative);
+  const PipelineConfig default_model =
+      loadPipelineConfig((config_dir / "synthetic_nmp.yaml").string());
+  EXPECT_TRUE(default_model.tracker.report_tentative);
+  EXPECT_FLOAT_EQ(default_model.tracker.updater.birth_threshold, 0.4F);
+  EXPECT_FLOAT_EQ(default_model.tracker.updater.confirm_threshold, 0.5F);
   EXPECT_DOUBLE_EQ(kitti.tracker.graph.gates[classIndex(ObjectClass::kBus)].detection_margin, 3.0);
 }
 
