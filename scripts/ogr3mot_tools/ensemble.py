@@ -1,58 +1,97 @@
 """An ensemble of exported NMP models: one TorchScript model with the same inputs, attributes and
-outputs as each member, whose scores are the mean of the members' probabilities. The C++
-classifier loads it like any model (the weights digest covers every member); it costs one forward
-pass per member."""
+outputs as each member, whose scores are the mean of the members' probabilities. The members'
+weights are stacked, so each layer of all members is one batched matrix product: one pass over
+the network for the whole ensemble instead of one per member. The C++ classifier loads it like
+any model (the weights digest covers every member)."""
 import json
 from pathlib import Path
-from typing import List, Sequence, Tuple
+from typing import Dict, List, Sequence, Tuple
 
 import torch
 from torch import Tensor, nn
 
-from .nmp import weights_digest
+from .nmp import LinearRelu, NmpNetwork, Normaliser, model_arguments, weights_digest
 
 # What the C++ loader reads and checks: every member must agree on it.
 SHARED_ATTRIBUTES = ("feature_schema_version", "window_frames", "iterations", "use_velocity", "velocity_optional",
                      "classes")
 
 
-class NmpEnsemble(nn.Module):
-    feature_schema_version: int
-    window_frames: int
-    iterations: int
-    use_velocity: bool
-    velocity_optional: bool
-    classes: List[str]
-    training_info: str
-    weights_sha256: str
+class StackedLinear(nn.Module):
+    """The same linear layer of K members (with its ReLU, if it has one) on K stacks of rows:
+    (K, rows, in) -> (K, rows, out) in one batched matrix product."""
+
+    relu: bool
+
+    def __init__(self, layers: Sequence[nn.Linear], relu: bool) -> None:
+        super().__init__()
+        self.relu = relu
+        self.weight = nn.Parameter(torch.stack([layer.weight.detach().t() for layer in layers]))
+        self.bias = nn.Parameter(torch.stack([layer.bias.detach() for layer in layers]).unsqueeze(1))
+
+    def forward(self, x: Tensor) -> Tensor:
+        y = torch.baddbmm(self.bias, x, self.weight)
+        return torch.relu(y) if self.relu else y
+
+
+class NmpEnsemble(NmpNetwork):
+    """The members' network with every linear layer stacked (StackedLinear) and every input
+    normaliser holding one row of statistics per member, so the first layer's inputs fan out to
+    (members, rows, features) and the rest of the network runs unchanged on them."""
+
+    member_count: int
 
     def __init__(self, members: Sequence[nn.Module]) -> None:
-        super().__init__()
         if not members:
             raise ValueError("an ensemble needs at least one member")
-        for name in SHARED_ATTRIBUTES:
-            # Models exported before velocity_optional existed lack it (one kind of detector).
-            values = [getattr(m, name, False) for m in members]
+        defaults = model_arguments(NmpNetwork())
+        # Models exported before some attributes existed lack them: they had the defaults.
+        settings = [{name: getattr(m, name, default) for name, default in defaults.items()} for m in members]
+        for name in list(defaults) + list(SHARED_ATTRIBUTES):
+            values = [getattr(m, name, defaults.get(name)) for m in members]
             if any(v != values[0] for v in values):
                 raise ValueError(f"the members differ in {name}: {values}")
-            setattr(self, name, values[0])
-        self.classes = list(self.classes)
-        self.members = nn.ModuleList(members)
-        self.training_info = "{}"
-        self.weights_sha256 = ""
+        super().__init__(**settings[0])
+        self.member_count = len(members)
+        networks = [NmpNetwork(**settings[0]) for _ in members]
+        for network, member in zip(networks, members):
+            network.load_state_dict(member.state_dict())
+        for name, module in list(self.named_modules()):
+            if isinstance(module, nn.Linear):
+                stacked = StackedLinear([n.get_submodule(name) for n in networks], isinstance(module, LinearRelu))
+                self._replace(name, stacked)
+            elif isinstance(module, Normaliser):
+                for buffer in ("mean", "std"):
+                    values = torch.stack([getattr(n.get_submodule(name), buffer) for n in networks]).unsqueeze(1)
+                    setattr(module, buffer, values)
+
+    def _replace(self, name: str, module: nn.Module) -> None:
+        parent, _, child = name.rpartition(".")
+        setattr(self.get_submodule(parent) if parent else self, child, module)
 
     def forward(self, detection: Tensor, track: Tensor, detection_edge: Tensor, track_edge: Tensor,
                 edge_source: Tensor, edge_target: Tensor, track_edge_track: Tensor,
                 track_edge_detection: Tensor) -> Tuple[Tensor, Tensor, Tensor]:
-        nodes = detection.new_zeros(detection.size(0))
-        edges = detection.new_zeros(edge_source.size(0))
-        track_edges = detection.new_zeros(track_edge_track.size(0))
-        for member in self.members:
-            n, e, t = member(detection, track, detection_edge, track_edge, edge_source, edge_target,
-                             track_edge_track, track_edge_detection)
-            nodes, edges, track_edges = nodes + n, edges + e, track_edges + t
-        count = float(len(self.members))
-        return nodes / count, edges / count, track_edges / count
+        """The members' mean probabilities of the last iteration."""
+        last = self.logits(detection, track, detection_edge, track_edge, edge_source, edge_target,
+                           track_edge_track, track_edge_detection, False)[-1]
+        return torch.sigmoid(last[0]).mean(0), torch.sigmoid(last[1]).mean(0), torch.sigmoid(last[2]).mean(0)
+
+
+def member_networks(ensemble: nn.Module) -> List[NmpNetwork]:
+    """The members of an ensemble (a scripted file or an NmpEnsemble), each as its own network."""
+    state: Dict[str, Tensor] = ensemble.state_dict()
+    settings = model_arguments(ensemble)
+    members = []
+    for k in range(ensemble.member_count):
+        network = NmpNetwork(**settings)
+        member_state = {}
+        for name, reference in network.state_dict().items():
+            value = state[name][k]
+            member_state[name] = value.t() if name.endswith("weight") else value.reshape(reference.shape)
+        network.load_state_dict(member_state)
+        members.append(network.eval())
+    return members
 
 
 def write_ensemble(member_paths: Sequence[Path], out: Path) -> None:
@@ -71,5 +110,5 @@ def write_ensemble(member_paths: Sequence[Path], out: Path) -> None:
     ensemble.training_info = json.dumps(description)
     ensemble.weights_sha256 = weights_digest(ensemble)
     out.parent.mkdir(parents=True, exist_ok=True)
-    torch.jit.script(ensemble).save(str(out))
+    torch.jit.script(ensemble.eval()).save(str(out))
     out.with_suffix(".json").write_text(json.dumps(description, indent=2))

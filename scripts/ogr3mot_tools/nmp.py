@@ -52,10 +52,18 @@ def mlp(sizes: List[int], last_relu: bool = True) -> nn.Sequential:
     return nn.Sequential(*layers)
 
 
+# Rows are the second-to-last dimension and features the last throughout the network, so the
+# same code runs one model on (rows, features) and a stacked ensemble on (members, rows, features).
+def rows(values: Tensor, index: Tensor) -> Tensor:
+    return values.index_select(-2, index)
+
+
 def scatter_sum(values: Tensor, index: Tensor, size: int) -> Tensor:
     """Sum of rows per target (zeros where a target gets none), fp32."""
-    out = torch.zeros(size, values.size(1), dtype=values.dtype, device=values.device)
-    return out.index_add_(0, index, values)
+    shape = list(values.shape)
+    shape[-2] = size
+    out = torch.zeros(shape, dtype=values.dtype, device=values.device)
+    return out.index_add_(values.dim() - 2, index, values)
 
 
 class Normaliser(nn.Module):
@@ -158,7 +166,7 @@ class NmpNetwork(nn.Module):
                edge_source: Tensor, edge_target: Tensor, track_edge_track: Tensor, track_edge_detection: Tensor,
                every_iteration: bool) -> List[Tuple[Tensor, Tensor, Tensor]]:
         """Classifier logits after every iteration, or (inference) after the last one only."""
-        num_detections, num_tracks = detection.size(0), track.size(0)
+        num_detections, num_tracks = detection.size(-2), track.size(-2)
         detection, track = self.norm_detection(detection), self.norm_track(track)
         detection_edge, track_edge = self.norm_detection_edge(detection_edge), self.norm_track_edge(track_edge)
         if not self.use_node_features:
@@ -172,13 +180,15 @@ class NmpNetwork(nn.Module):
         h_d, h_t, h_dd, h_td = h_d0, h_t0, h_dd0, h_td0
         out: List[Tuple[Tensor, Tensor, Tensor]] = []
         for iteration in range(self.iterations):
-            h_dd = self.update_detection_edge(torch.cat([h_d[edge_source], h_d[edge_target], h_dd, h_dd0], 1))
-            h_td = self.update_track_edge(torch.cat([h_t[track_edge_track], h_d[track_edge_detection], h_td, h_td0], 1))
+            h_dd = self.update_detection_edge(
+                torch.cat([rows(h_d, edge_source), rows(h_d, edge_target), h_dd, h_dd0], -1))
+            h_td = self.update_track_edge(
+                torch.cat([rows(h_t, track_edge_track), rows(h_d, track_edge_detection), h_td, h_td0], -1))
             # Time-aware: the later end of an edge hears its past, the earlier end its future.
-            past = self.message_past(torch.cat([h_dd, h_d[edge_target], h_d0[edge_target]], 1))
-            future = self.message_future(torch.cat([h_dd, h_d[edge_source], h_d0[edge_source]], 1))
+            past = self.message_past(torch.cat([h_dd, rows(h_d, edge_target), rows(h_d0, edge_target)], -1))
+            future = self.message_future(torch.cat([h_dd, rows(h_d, edge_source), rows(h_d0, edge_source)], -1))
             from_tracks = self.message_track(
-                torch.cat([h_td, h_d[track_edge_detection], h_d0[track_edge_detection]], 1))
+                torch.cat([h_td, rows(h_d, track_edge_detection), rows(h_d0, track_edge_detection)], -1))
             if not self.use_track_nodes:
                 from_tracks = from_tracks * 0.0
             detection_inputs = [scatter_sum(past, edge_target, num_detections),
@@ -189,18 +199,18 @@ class NmpNetwork(nn.Module):
             last = iteration == self.iterations - 1
             if every_iteration or not last:  # the last track-node update feeds no head
                 to_tracks = self.message_to_track(
-                    torch.cat([h_td, h_t[track_edge_track], h_t0[track_edge_track]], 1))
+                    torch.cat([h_td, rows(h_t, track_edge_track), rows(h_t0, track_edge_track)], -1))
                 track_inputs = [scatter_sum(to_tracks, track_edge_track, num_tracks)]
                 if self.node_self_input:
                     track_inputs += [h_t, h_t0]
-                h_t = self.update_track(torch.cat(track_inputs, 1))
-            h_d = self.update_detection(torch.cat(detection_inputs, 1))
+                h_t = self.update_track(torch.cat(track_inputs, -1))
+            h_d = self.update_detection(torch.cat(detection_inputs, -1))
             if every_iteration or last:
-                out.append((self.classify_detection(h_d).squeeze(1), self.classify_detection_edge(h_dd).squeeze(1),
-                            self.classify_track_edge(h_td).squeeze(1)))
+                out.append((self.classify_detection(h_d).squeeze(-1), self.classify_detection_edge(h_dd).squeeze(-1),
+                            self.classify_track_edge(h_td).squeeze(-1)))
         if self.iterations == 0:
-            out.append((self.classify_detection(h_d).squeeze(1), self.classify_detection_edge(h_dd).squeeze(1),
-                        self.classify_track_edge(h_td).squeeze(1)))
+            out.append((self.classify_detection(h_d).squeeze(-1), self.classify_detection_edge(h_dd).squeeze(-1),
+                        self.classify_track_edge(h_td).squeeze(-1)))
         return out
 
     def forward(self, detection: Tensor, track: Tensor, detection_edge: Tensor, track_edge: Tensor,
@@ -211,6 +221,15 @@ class NmpNetwork(nn.Module):
         last = self.logits(detection, track, detection_edge, track_edge, edge_source, edge_target,
                            track_edge_track, track_edge_detection, False)[-1]
         return torch.sigmoid(last[0]), torch.sigmoid(last[1]), torch.sigmoid(last[2])
+
+
+def model_arguments(model: nn.Module) -> dict:
+    """The constructor arguments of an NmpNetwork, from the network or from its exported file."""
+    return {"iterations": model.iterations, "window_frames": model.window_frames,
+            "use_velocity": model.use_velocity, "velocity_optional": model.velocity_optional,
+            "use_track_nodes": model.use_track_nodes,
+            "use_node_features": model.use_node_features, "use_edge_features": model.use_edge_features,
+            "node_self_input": model.node_self_input}
 
 
 def weights_digest(model: nn.Module) -> str:

@@ -15,7 +15,7 @@ import torch
 from tqdm import tqdm
 
 from .nmp import (CLASSES, DETECTION_CLASS_COLUMNS, DETECTION_DIM, DETECTION_EDGE_DIM, MODEL_INPUTS, TRACK_DIM,
-                  TRACK_EDGE_DIM, NmpNetwork, focal_loss, graph_tensors, weights_digest)
+                  TRACK_EDGE_DIM, NmpNetwork, focal_loss, graph_tensors, model_arguments, weights_digest)
 
 Graph = Dict[str, np.ndarray]
 
@@ -308,14 +308,6 @@ def make_optimiser(model: NmpNetwork, config: TrainingConfig) -> torch.optim.Opt
 
 
 CHECKPOINT = "checkpoint.pt"
-
-
-def model_arguments(model: NmpNetwork) -> dict:
-    return {"iterations": model.iterations, "window_frames": model.window_frames,
-            "use_velocity": model.use_velocity, "velocity_optional": model.velocity_optional,
-            "use_track_nodes": model.use_track_nodes,
-            "use_node_features": model.use_node_features, "use_edge_features": model.use_edge_features,
-            "node_self_input": model.node_self_input}
 
 
 def save_checkpoint(path: Path, model: NmpNetwork, optimiser: Optional[torch.optim.Optimizer],

@@ -12,7 +12,7 @@ import pytest
 import torch
 from conftest import REPO_ROOT, ogr3mot_binary
 from fake_models import IntClasses, TensorOutput
-from ogr3mot_tools.ensemble import write_ensemble
+from ogr3mot_tools.ensemble import member_networks, write_ensemble
 from ogr3mot_tools.nmp import LinearRelu, NmpNetwork, graph_tensors
 from ogr3mot_tools.sequence import write_sequence
 from ogr3mot_tools.synthetic import SceneConfig, generate_scene
@@ -200,11 +200,18 @@ def test_an_ensemble_scores_the_mean_of_its_members_in_cpp(scenes, tmp_path) -> 
         for k, name in enumerate(("detection", "detection_edge", "track_edge")):
             mean = ((scores[0][k] + scores[1][k]) / 2).numpy()
             np.testing.assert_allclose(got[name], mean, atol=1e-5, rtol=0)
+    # The stacked weights are the members' own: each comes back out of the file unchanged.
+    for member, recovered in zip(members, member_networks(torch.jit.load(str(tmp_path / "ensemble.pt")))):
+        assert recovered.state_dict().keys() == member.state_dict().keys()
+        assert all(torch.equal(recovered.state_dict()[n], v) for n, v in member.state_dict().items())
 
-    # Members made for other tracker settings do not make one model.
+    # Members made for other tracker settings or of another network do not make one model.
     export(NmpNetwork(iterations=1, window_frames=4), tmp_path / "t4.pt", TrainingConfig(iterations=1), {})
     with pytest.raises(ValueError, match="window_frames"):
         write_ensemble([paths[0], tmp_path / "t4.pt"], tmp_path / "mixed.pt")
+    export(NmpNetwork(iterations=1, node_self_input=True), tmp_path / "self.pt", TrainingConfig(iterations=1), {})
+    with pytest.raises(ValueError, match="node_self_input"):
+        write_ensemble([paths[0], tmp_path / "self.pt"], tmp_path / "mixed.pt")
 
 
 SHIPPED_MODELS = sorted((REPO_ROOT / "models").glob("*.pt"))
@@ -218,7 +225,7 @@ def networks_of(model: Path) -> list:
     info = json.loads(model.with_suffix(".json").read_text())
     if "ensemble_of" not in info:
         return [(shipped, info)]
-    return list(zip(shipped.members.children(), info["ensemble_of"]))
+    return list(zip(member_networks(shipped), info["ensemble_of"]))
 
 
 def test_the_two_default_models_are_shipped_with_their_metadata() -> None:
