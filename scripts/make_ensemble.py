@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Makes one model from several exported NMP models trained for the same tracker settings (e.g.
 the same recipe with other seeds): its scores are the mean of the members' probabilities, which
-evens out the seed-to-seed spread of single models. It costs one forward pass per member.
+evens out the seed-to-seed spread of single models. The members run stacked, in one pass over
+the network (one batched matrix product per layer).
 
 Example: scripts/make_ensemble.py --out /tmp/kitti_ens.pt /tmp/runs/kitti_s{0,1,2,3,4}.pt"""
 import argparse
