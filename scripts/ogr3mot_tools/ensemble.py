@@ -44,6 +44,8 @@ class NmpEnsemble(NmpNetwork):
     def __init__(self, members: Sequence[nn.Module]) -> None:
         if not members:
             raise ValueError("an ensemble needs at least one member")
+        if any(hasattr(m, "member_count") or hasattr(m, "members") for m in members):
+            raise ValueError("a member is itself an ensemble: give its members instead")
         defaults = model_arguments(NmpNetwork())
         # Models exported before some attributes existed lack them: they had the defaults.
         settings = [{name: getattr(m, name, default) for name, default in defaults.items()} for m in members]

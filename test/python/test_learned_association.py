@@ -212,6 +212,8 @@ def test_an_ensemble_scores_the_mean_of_its_members_in_cpp(scenes, tmp_path) -> 
     export(NmpNetwork(iterations=1, node_self_input=True), tmp_path / "self.pt", TrainingConfig(iterations=1), {})
     with pytest.raises(ValueError, match="node_self_input"):
         write_ensemble([paths[0], tmp_path / "self.pt"], tmp_path / "mixed.pt")
+    with pytest.raises(ValueError, match="itself an ensemble"):
+        write_ensemble([paths[0], tmp_path / "ensemble.pt"], tmp_path / "nested.pt")
 
 
 SHIPPED_MODELS = sorted((REPO_ROOT / "models").glob("*.pt"))
