@@ -125,8 +125,10 @@ def sample_token(sequence: str, frame: int) -> str:
 
 def convert_sequence(root: Path, sequence: str, detection_split: str = "val") -> Sequence:
     """One KITTI tracking sequence -> a Sequence with matched detections and ground truth."""
+    # label_02 holds the *training* sequences' labels: a testing sequence of the same number is
+    # another drive and has none.
     label_path = root / "label_02" / f"{sequence}.txt"
-    labels = read_labels(label_path, sequence) if label_path.exists() else {}
+    labels = read_labels(label_path, sequence) if detection_split == "val" and label_path.exists() else {}
     detection_paths = [root / "pointrcnn_det" / f"pointrcnn_{kind}_{detection_split}" / f"{sequence}.txt"
                        for kind in ("Car", "Pedestrian", "Cyclist")]
     missing = [str(p) for p in detection_paths if not p.exists()]
