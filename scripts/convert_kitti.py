@@ -40,7 +40,8 @@ def main() -> int:
                              "NAME=SEQ,SEQ,... (repeatable)")
     parser.add_argument("--version", default="v1.0-kitti", help="nuScenes version folder name")
     parser.add_argument("--detections", default="val", choices=["val", "test"],
-                        help="which PointRCNN folders to read (val covers the training sequences)")
+                        help="which PointRCNN folders to read (val covers the training sequences; "
+                             "test the testing ones, which have no labels)")
     args = parser.parse_args()
 
     splits = dict(args.split)

@@ -72,11 +72,10 @@ def test_converted_sequence(tmp_path) -> None:
 def test_testing_sequences_take_no_training_labels(tmp_path) -> None:
     # label_02/0000.txt is training sequence 0000; testing sequence 0000 is another drive.
     root = make_kitti_root(tmp_path)
-    (root / "pointrcnn_det" / "pointrcnn_Car_val").rename(root / "pointrcnn_det" / "pointrcnn_Car_test")
-    for kind in ("Pedestrian", "Cyclist"):
+    for kind in ("Car", "Pedestrian", "Cyclist"):
         (root / "pointrcnn_det" / f"pointrcnn_{kind}_val").rename(root / "pointrcnn_det" / f"pointrcnn_{kind}_test")
     sequence = convert_sequence(root, "0000", "test")
-    assert sum(len(f.detections) for f in sequence.frames) == 2 * NUM_FRAMES + NUM_FRAMES
+    assert sum(len(f.detections) for f in sequence.frames) == 3 * NUM_FRAMES  # two cars, one pedestrian
     assert all(not f.ground_truth and all(d.gt_instance is None for d in f.detections) for f in sequence.frames)
 
 
