@@ -536,7 +536,8 @@ def ignored_instance_ids(path: Path) -> np.ndarray:
     ground truth) of the sequence's IGNORED_PREFIX instances (pseudo_labels.py)."""
     ids: Dict[str, int] = {}
     for frame in read_sequence(path).frames:
-        for name in [d.gt_instance for d in frame.detections if d.gt_instance] + [g.instance for g in frame.ground_truth]:
+        names = [d.gt_instance for d in frame.detections if d.gt_instance] + [g.instance for g in frame.ground_truth]
+        for name in names:
             ids.setdefault(name, len(ids))
     return np.array([k for name, k in ids.items() if name.startswith(IGNORED_PREFIX)], dtype=np.int64)
 

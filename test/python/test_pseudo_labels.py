@@ -8,7 +8,8 @@ from dataclasses import replace
 import pytest
 from conftest import REPO_ROOT, linear_scene, ogr3mot_binary
 from ogr3mot_tools.nuscenes_schema import yaw_to_quaternion
-from ogr3mot_tools.pseudo_labels import confident_tracks, label_sequence, quaternion_to_yaw
+from ogr3mot_tools.pseudo_labels import (IGNORED_PREFIX, confident_tracks, doubtful_tracks, label_sequence,
+                                         quaternion_to_yaw)
 from ogr3mot_tools.results import result_box
 from ogr3mot_tools.sequence import Box, Detection, read_sequence, write_sequence
 
@@ -46,6 +47,27 @@ def test_labels_replace_the_old_ground_truth() -> None:
         assert [g.instance for g in frame.ground_truth] == ["pseudo-7"]
         assert [d.gt_instance for d in frame.detections[:2]] == [None, "pseudo-7"]
     assert clutter.gt_instance is None
+
+
+def test_doubts_are_ignored_not_negative() -> None:
+    """Detections of the tracker's other tracks, and lone ones that score high, are marked
+    ignored; lone low-score detections stay negatives."""
+    sequence = linear_scene("s", num_frames=6, num_objects=2)
+    lone_high = Detection(Box((50.0, 50.0, 0.8), (1.9, 4.5, 1.6), 0.0), "car", 0.9)
+    lone_low = Detection(Box((-50.0, 50.0, 0.8), (1.9, 4.5, 1.6), 0.0), "car", 0.2)
+    sequence.frames[2].detections += [lone_high, lone_low]
+    results: dict[str, list[dict]] = {}
+    for object_index, (track_id, score) in enumerate((("7", 0.8), ("8", 0.3))):
+        for frame in sequence.frames:
+            box = frame.ground_truth[object_index].box
+            results.setdefault(frame.sample_token, []).append(
+                {**result_box(frame.sample_token, track_id, box, (0.0, 0.0), "car", score), "confirmed": True})
+    tracks, doubtful = confident_tracks(results, 5, 0.5), doubtful_tracks(results, 5, 0.5)
+    assert set(tracks) == {"7"} and set(doubtful) == {"8"}
+    label_sequence(sequence, tracks, doubtful, doubt_score=0.5)
+    for frame in sequence.frames:
+        assert [d.gt_instance for d in frame.detections[:2]] == ["pseudo-7", f"{IGNORED_PREFIX}8"]
+    assert lone_high.gt_instance.startswith(IGNORED_PREFIX) and lone_low.gt_instance is None
 
 
 def test_tracker_results_label_a_stripped_sequence_like_its_ground_truth(tmp_path) -> None:
