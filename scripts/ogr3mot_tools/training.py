@@ -2,7 +2,6 @@
 at every iteration, normalisation statistics, export to TorchScript."""
 import argparse
 import csv
-import functools
 import json
 import math
 import random
@@ -15,8 +14,6 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from .pseudo_labels import IGNORED_PREFIX
-from .sequence import read_sequence
 from .nmp import (CLASSES, DETECTION_CLASS_COLUMNS, DETECTION_DIM, DETECTION_EDGE_DIM, MODEL_INPUTS, TRACK_DIM,
                   TRACK_EDGE_DIM, NmpNetwork, focal_loss, graph_tensors, model_arguments, weights_digest)
 
@@ -150,7 +147,6 @@ def prior_weights(graphs: Sequence[Graph], power: float) -> List[List[List[float
         inputs, labels = collate([g])
         for head, (classes, target) in enumerate(zip(element_classes(inputs), labels)):
             totals[head] += torch.bincount(classes, minlength=len(CLASSES)).double()
-            totals[head] -= torch.bincount(classes[target < 0], minlength=len(CLASSES)).double()
             positives[head] += torch.bincount(classes[target >= 0.5], minlength=len(CLASSES)).double()
     tables = []
     for total, positive in zip(totals, positives):
@@ -194,24 +190,16 @@ def batch_loss(model: NmpNetwork, inputs: List[torch.Tensor], labels: List[torch
     total = torch.zeros((), device=inputs[0].device)
     per_iteration = model.logits_per_iteration(*inputs)
     weights = element_weights(inputs, labels, class_weights, prior_weights)
-    labels, counts = list(labels), [target.numel() for target in labels]
-    for head, target in enumerate(labels):
-        ignored = target < 0  # IGNORED_LABEL: weight 0, not counted
-        if bool(ignored.any()):
-            kept = (~ignored).float()
-            weights[head] = kept if weights[head] is None else weights[head] * kept
-            counts[head] = int(kept.sum())
-            labels[head] = target.clamp(min=0)
     for logits in per_iteration:
-        for output, target, weight, count in zip(logits, labels, weights, counts):
-            if count == 0:
+        for output, target, weight in zip(logits, labels, weights):
+            if target.numel() == 0:
                 continue
             if config.use_focal_loss:
                 loss = focal_loss(output, target, config.focal_gamma, weight)
             else:
                 loss = torch.nn.functional.binary_cross_entropy_with_logits(output, target, weight=weight,
                                                                             reduction="sum")
-            total = total + loss / count
+            total = total + loss / target.numel()
     return total / len(per_iteration)
 
 
@@ -233,9 +221,8 @@ def head_metrics(model: NmpNetwork, graphs: Sequence[Graph], batch_size: int,
         inputs, labels = collate(graphs[start:start + batch_size])
         outputs = model(*[x.to(device) for x in inputs])
         for head, output, target in zip(HEADS, outputs, labels):
-            kept = target >= 0
-            predicted = output.cpu()[kept] >= 0.5
-            actual = target[kept] >= 0.5
+            predicted = output.cpu() >= 0.5
+            actual = target >= 0.5
             c = counts[head]
             c[0] += int((predicted & actual).sum())
             c[1] += int((predicted & ~actual).sum())
@@ -527,35 +514,6 @@ def stage_one_drivers(text: str) -> List[str]:
     return drivers
 
 
-IGNORED_LABEL = -1.0
-
-
-@functools.lru_cache(maxsize=None)
-def ignored_instance_ids(path: Path) -> np.ndarray:
-    """Ids (as the C++ reader numbers them: by first mention, a frame's detections before its
-    ground truth) of the sequence's IGNORED_PREFIX instances (pseudo_labels.py)."""
-    ids: Dict[str, int] = {}
-    for frame in read_sequence(path).frames:
-        names = [d.gt_instance for d in frame.detections if d.gt_instance] + [g.instance for g in frame.ground_truth]
-        for name in names:
-            ids.setdefault(name, len(ids))
-    return np.array([k for name, k in ids.items() if name.startswith(IGNORED_PREFIX)], dtype=np.int64)
-
-
-def mask_ignored(graph: Graph, ignored: np.ndarray) -> None:
-    """Sets IGNORED_LABEL on the detections of ignored instances, their detection and track
-    edges, and the track edges of tracks that follow ignored instances."""
-    detection = np.isin(np.asarray(graph["detection_gt"]), ignored)
-    track = np.isin(np.asarray(graph["track_gt"]), ignored)
-    source, target = np.asarray(graph["detection_edge_source"]), np.asarray(graph["detection_edge_target"])
-    edge_track = np.asarray(graph["track_node_track"])[np.asarray(graph["track_edge_track_node"])]
-    for name, ignore in (("label_detection", detection),
-                         ("label_detection_edge", detection[source] | detection[target]),
-                         ("label_track_edge", detection[np.asarray(graph["track_edge_detection"])]
-                          | track[edge_track])):
-        graph[name] = np.where(ignore, IGNORED_LABEL, graph[name]).astype(np.asarray(graph[name]).dtype)
-
-
 def epoch_graphs(files: Sequence[Path], recipe: GraphRecipe, epoch: int) -> List[Graph]:
     """The graphs of one epoch (stage one, or stage two with the recipe's driver model), augmented
     with seeds fixed by (seed, epoch, file); stage one's drivers are taken in turn per (file, epoch)."""
@@ -570,12 +528,7 @@ def epoch_graphs(files: Sequence[Path], recipe: GraphRecipe, epoch: int) -> List
             a = recipe.augmentation
             augmentation = ogr3mot_py.Augmentation(a["drop_detection"], a["position_noise"], a["end_object"],
                                                    a["drop_track"], seed, a["drop_all_tracks"])
-        made = ogr3mot_py.generate_graphs(str(path), str(recipe.config), augmentation,
-                                          model=str(recipe.driver_model or ""),
-                                          driver=drivers[(k + epoch) % len(drivers)])
-        ignored = ignored_instance_ids(path)
-        if ignored.size:
-            for graph in made:
-                mask_ignored(graph, ignored)
-        graphs += made
+        graphs += ogr3mot_py.generate_graphs(str(path), str(recipe.config), augmentation,
+                                             model=str(recipe.driver_model or ""),
+                                             driver=drivers[(k + epoch) % len(drivers)])
     return graphs

@@ -13,8 +13,7 @@ from ogr3mot_tools.nmp import DETECTION_EDGE_DIM, TRACK_DIM, TRACK_EDGE_DIM, Nmp
 from ogr3mot_tools.sequence import write_sequence
 from ogr3mot_tools.shortcut import shortcut_statistics
 from ogr3mot_tools.synthetic import DetectorModel, SceneConfig, generate_scene
-from ogr3mot_tools.training import (IGNORED_LABEL, GraphRecipe, TrainingConfig, add_graph_arguments, batch_loss,
-                                    class_weights, ignored_instance_ids, mask_ignored,
+from ogr3mot_tools.training import (GraphRecipe, TrainingConfig, add_graph_arguments, batch_loss, class_weights,
                                     collate, element_weights, epoch_graphs, graph_recipe, make_optimiser,
                                     prior_weights, scheduled_rate, train)
 
@@ -101,58 +100,6 @@ def test_prior_weights_give_every_class_the_pooled_positive_rate() -> None:
     assert torch.allclose(unchanged, torch.ones(20))
     # Detection edges are all negative for both classes: nothing to balance.
     assert torch.allclose(element_weights(inputs, labels, (), prior_weights([graph], 1.0))[1], torch.ones(19))
-
-
-def test_ignored_labels_leave_the_loss_and_the_prior_weights() -> None:
-    """An ignored element adds nothing to the loss and is not counted: the loss of a graph with
-    ignored detections is the loss of the same graph without them (no edges touch them)."""
-    torch.manual_seed(2)
-    model = NmpNetwork(iterations=0)
-    graph = one_hot_graph([2, 4, 4, 2, 4])
-    graph["detection_edge_source"] = torch.tensor([1]).numpy()
-    graph["detection_edge_target"] = torch.tensor([0]).numpy()
-    graph["detection_edge_features"] = graph["detection_edge_features"][:1]
-    graph["label_detection_edge"] = graph["label_detection_edge"][:1]
-    graph["label_detection"] = torch.tensor([1.0, 0.0, 1.0, IGNORED_LABEL, IGNORED_LABEL]).numpy()
-    kept = {**graph, "detection_features": graph["detection_features"][:3],
-            "label_detection": graph["label_detection"][:3]}
-    assert torch.allclose(batch_loss(model, *collate([graph]), TrainingConfig()),
-                          batch_loss(model, *collate([kept]), TrainingConfig()))
-    assert torch.allclose(torch.tensor(prior_weights([graph], 1.0)), torch.tensor(prior_weights([kept], 1.0)))
-
-
-def test_mask_ignored_marks_the_ignored_objects_detections_and_every_edge_they_touch() -> None:
-    graph = one_hot_graph([2, 2, 2, 2])  # edges 1-0, 2-0, 3-0
-    graph.update(detection_edge_source=torch.tensor([1, 2, 3]).numpy(),
-                 detection_edge_target=torch.tensor([0, 0, 0]).numpy(),
-                 detection_gt=torch.tensor([0, 5, 1, -1]).numpy(), track_gt=torch.tensor([5, 0]).numpy(),
-                 track_node_track=torch.tensor([0, 1]).numpy(), track_edge_track_node=torch.tensor([0, 1, 1]).numpy(),
-                 track_edge_detection=torch.tensor([0, 0, 1]).numpy(),
-                 label_track_edge=torch.tensor([0.0, 1.0, 0.0]).numpy())
-    mask_ignored(graph, torch.tensor([5]).numpy())
-    assert graph["label_detection"].tolist() == [1.0, IGNORED_LABEL, 1.0, 1.0]
-    assert graph["label_detection_edge"].tolist() == [IGNORED_LABEL, 0.0, 0.0]
-    # edge 0: an ignored track; edge 2: an ignored detection.
-    assert graph["label_track_edge"].tolist() == [IGNORED_LABEL, 1.0, IGNORED_LABEL]
-
-
-def test_ignored_instance_ids_number_instances_as_the_cpp_reader(tmp_path) -> None:
-    """The ids that mask_ignored compares with the graphs' detection_gt: the C++ reader numbers
-    instances by first mention, each frame's detections before its ground truth."""
-    import ogr3mot_py
-
-    sequence = generate_scene("scene-i", 5, SceneConfig(duration_s=3.0, objects=4))
-    detections = [d for frame in sequence.frames for d in frame.detections if d.gt_instance]
-    detections[0].gt_instance = "ignored:first"
-    detections[-1].gt_instance = "ignored:last"
-    path = tmp_path / "scene-i.json"
-    write_sequence(sequence, path)
-    ids = set(ignored_instance_ids(path).tolist())
-    assert len(ids) == 2
-    graphs = ogr3mot_py.generate_graphs(str(path), str(CONFIG), ogr3mot_py.Augmentation(), driver="oracle")
-    scores = {round(float(score), 5) for graph in graphs
-              for gt, score in zip(graph["detection_gt"], graph["detection_score"]) if gt in ids}
-    assert scores == {round(detections[0].score, 5), round(detections[-1].score, 5)}
 
 
 def test_a_prior_balanced_run_records_its_weights_in_the_log() -> None:
